@@ -1,9 +1,11 @@
 #include "geometry/mesh_input.hpp"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "geometry/box_culvert.hpp"
 #include "geometry/mesh_tools.hpp"
+#include "geometry/ogive.hpp"
 #include "geometry/structured_mesh.hpp"
 #include "io/gmsh_reader.hpp"
 
@@ -19,7 +21,7 @@ std::string scenario_relative_path(const Params& t, const std::string& key) {
 template <int D>
 MeshInput<D> mesh_from_params(const Params& t, const std::string& default_part) {
   MeshInput<D> in;
-  const std::string type = t.choice("type", {"block", "box_culvert", "gmsh"});
+  const std::string type = t.choice("type", {"block", "box_culvert", "gmsh", "ogive"});
   if (type == "block") {
     in.mesh = structured_mesh_from_params<D>(t, default_part);
   } else if (type == "box_culvert") {
@@ -30,6 +32,17 @@ MeshInput<D> mesh_from_params(const Params& t, const std::string& default_part) 
       in.mesh = std::move(bc.mesh);
       if (bc.rebar_area > 0.0) in.truss_area[t.string("rebar_part", "rebar")] = bc.rebar_area;
       in.gauges = std::move(bc.gauges);
+    }
+  } else if (type == "ogive") {
+    if constexpr (D == 1) {
+      t.fail("type", "an ogive mesh needs dimension 2 or 3");
+    } else {
+      const OgiveSpec g = ogive_spec_from_params<D>(t, default_part);
+      try {
+        in.mesh = ogive_mesh<D>(g);
+      } catch (const std::invalid_argument& e) {
+        t.fail("type", e.what());
+      }
     }
   } else {
     if constexpr (D == 1) {

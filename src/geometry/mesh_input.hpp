@@ -2,6 +2,7 @@
 // One place that turns a scenario's `mesh = { type = ... }` table into a Mesh<D>:
 //   { type = "block", ... }         structured quads/hexes with grading (geometry/structured_mesh.hpp)
 //   { type = "box_culvert", ... }   2D reinforced box culvert (geometry/box_culvert.hpp)
+//   { type = "ogive", ... }         tangent-ogive projectile, 2D profile or 3D body (geometry/ogive.hpp)
 //   { type = "gmsh", file = "part.msh", scale = 1.0 }   Gmsh .msh 4.1 ASCII (io/gmsh_reader.hpp);
 //                                   file relative to the scenario's folder; scale multiplies
 //                                   the coordinates (0.001 for a mesh drawn in mm)
