@@ -15,6 +15,7 @@
 // Constants chosen so the potential is conservative (energy closes): h_i = h0_i (the initial
 // smoothing length), V_i = m_i / rho0 (rho0 the body's mean initial density), V_j = V0 (the
 // node's tributary volume is not used: the nodes are taken as particles of the SPH spacing).
+// Eroded particles (kEroded) take no part: they are out of the calculation.
 // Pair search: a uniform cell grid (cell = largest 2 h0 of the body) over the Lagrange nodes,
 // rebuilt each step, O(N). The potential is reported as EnergyReport::contact.
 // Stable step: each particle (and FE node) in contact is a mass m on the springs of its pairs,
