@@ -127,3 +127,85 @@ TEST(ContactOgive, RigidOgiveAt600MetresPerSecondNoPenetrationMomentumEnergy) {
   EXPECT_GT(v1, v0);            // slowed
   EXPECT_GT(-tip_y, 0.08);      // the nose is in the target
 }
+
+// Coarse 3D quarter model (two symmetry planes x = 0, z = 0; ogive held on the axis), run by hand:
+//   build/tests/coupling_ogive_test --gtest_also_run_disabled_tests --gtest_filter='*Quarter*'
+// Checks the same as the 2D test, with the axial (y) momentum (the planes take x and z).
+TEST(ContactOgive, DISABLED_QuarterModel3DAt600MetresPerSecond) {
+  const double dp = 0.006, t_end = 1.2e-4;
+  const std::string text = R"(
+[run]
+dimension = 3
+end_time = 1.2e-4
+cfl = 0.3
+[sph]
+viscosity_linear = 0.2
+viscosity_quadratic = 0.4
+[materials.concrete]
+preset = "CONC-23MPA"
+erosion = { effective_strain = 1.0e30 }
+[[bodies]]
+name = "target"
+material = "concrete"
+spacing = 0.006
+shape = { type = "box", min = [0.0, -0.15, 0.0], max = [0.12, 0.0, 0.12] }
+[[boundaries]]
+type = "symmetry"
+axis = "x"
+position = 0.0
+[[boundaries]]
+type = "symmetry"
+axis = "z"
+position = 0.0
+[[rigid_bodies]]
+name = "ogive"
+density = 7850.0
+mesh = { type = "ogive", diameter = 0.0762, crh = 3.0, length = 0.53, tip = [0.0, 0.006, 0.0], axis = "-y", size = 0.003, quarter = true }
+velocity = [0.0, -600.0, 0.0]
+translation_only = true
+fixed_axes = "xz"
+[[contacts]]
+sph_body = "target"
+body = "ogive"
+)";
+  const auto wall0 = std::chrono::steady_clock::now();
+  Params root = parse_toml_params(text, "ogive-quarter.toml");
+  const OgiveSpec g = ogive_spec_from_params<3>(root.tables("rigid_bodies")[0]->table("mesh"), "ogive");
+  Model<3> model = build_model<3>(root);
+  auto& sim = *model.sim;
+  sim.initialize();
+  RigidBody<3>* rb = nullptr;
+  for (auto& b : sim.other_bodies)
+    if (auto* r = dynamic_cast<RigidBody<3>*>(b.get())) rb = r;
+  ASSERT_NE(rb, nullptr);
+  EXPECT_NEAR(rb->mass() / (7850.0 * g.volume(3)), 1.0, 1e-2);
+  const double P0 = sim.momentum()[1], E0 = sim.energy().total(), v0 = rb->velocity()[1];
+  const double tip_offset = g.tip[1] - rb->center()[1];
+  double worst_dp = 0.0, worst_de = 0.0, max_force = 0.0, min_dist = 1.0;
+  size_t inside = 0;
+  const auto& p = sim.sph->p;
+  while (sim.time < t_end) {
+    sim.step();
+    worst_dp = std::max(worst_dp, std::abs(sim.momentum()[1] - P0) / std::abs(P0));
+    const EnergyReport e = sim.energy();
+    worst_de = std::max(worst_de, std::abs(e.total() - e.external_work - E0) / E0);
+    max_force = std::max(max_force, norm(rb->force()));
+    const double tip_y = rb->center()[1] + tip_offset;
+    for (size_t i = 0; i < p.n_real; ++i) {
+      const double s = p.x[i][1] - tip_y, t = std::hypot(p.x[i][0] - g.tip[0], p.x[i][2] - g.tip[2]);
+      if (s < -3.0 * dp || s > g.length() + 3.0 * dp || t > g.radius() + 3.0 * dp) continue;
+      const double dist = signed_distance(g, s, t);
+      min_dist = std::min(min_dist, dist);
+      if (dist < 0.0) ++inside;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::printf("3D quarter: %ld steps, %zu particles, %zu ogive nodes, wall %.1f s\n", sim.cycle, p.n_real, rb->nodes.size(), wall);
+  std::printf("closest particle %.3e m = %.3f spacings (%zu particle-steps inside); axial momentum error %.3e, energy error %.3e\n",
+              min_dist, min_dist / dp, inside, worst_dp, worst_de);
+  std::printf("ogive (quarter) %.3f kg: v %.2f -> %.2f m/s, max contact force %.3e N, tip penetration %.4f m\n", rb->mass(), v0,
+              rb->velocity()[1], max_force, -(rb->center()[1] + tip_offset));
+  EXPECT_EQ(inside, 0u);
+  EXPECT_LT(worst_dp, 1e-6);
+  EXPECT_LT(worst_de, 0.02);
+}
