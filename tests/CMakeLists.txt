@@ -16,8 +16,10 @@ foreach(kind unit verification validation)
     else()
       set(labels default ${kind})
     endif()
+    # Passive OpenMP waits: ctest -j runs several tests on few cores, and spinning threads
+    # then steal the cores their own team needs (a 1 s test took over 100 s so).
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-      PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+      PROPERTIES LABELS "${labels}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fem/fe_body.hpp"
 
@@ -97,38 +98,34 @@ std::optional<Vec<D>> read_gravity(const Params& root) {
   return g;
 }
 
+namespace {
+
+/// Geostatic density, pressure and deviator at the points x of one material (one body or
+/// part): the shared core of the SPH and FE set-ups. spacing: how far above the surface a
+/// point may lie (m); rho_ref and e: the material's initial density and energy.
 template <int D>
-void apply_geostatic(const Params& geo, Simulation<D>& sim, uint16_t body, const std::string& owner, const Vec<D>& g) {
-  auto& sph = *sim.sph;
-  auto& p = sph.p;
+std::vector<GeostaticPoint> geostatic_states(const Params& geo, const Material& mat, double rho_ref, double e,
+                                             const std::vector<Vec<D>>& x, double spacing, const std::string& owner,
+                                             const Vec<D>& g, bool axisymmetric) {
   const double gmag = norm(g);
   if (!(gmag > 0.0)) geo.fail("surface", "needs a non-zero [gravity] acceleration");
   const Vec<D> up = g * (-1.0 / gmag);
   const double surface = geo.number("surface");
   const double k0 = geo.number_in("k0", 0.5, 0.0, 10.0);
-  std::vector<size_t> idx;
   double max_depth = 0.0;
-  const double hf = sph.options().h_factor;
-  for (size_t i = 0; i < p.x.size(); ++i) {
-    if (p.body[i] != body) continue;
-    idx.push_back(i);
-    const double d = surface - dot(p.x[i], up);
-    const double dx = p.h0[i] / hf;
-    if (d < -0.5 * dx)
-      geo.fail("surface", fmt::format("body \"{}\" reaches above the ground surface {} m: a particle lies at height "
-                                      "{:.6g} m; expected surface at or above the body's top",
-                                      owner, surface, dot(p.x[i], up)));
+  for (const auto& xi : x) {
+    const double d = surface - dot(xi, up);
+    if (d < -0.5 * spacing)
+      geo.fail("surface", fmt::format("{} reaches above the ground surface {} m: a point lies at height "
+                                      "{:.6g} m; expected surface at or above the top",
+                                      owner, surface, dot(xi, up)));
     max_depth = std::max(max_depth, d);
   }
-  if (idx.empty()) return;
-  const Material& mat = *sph.materials()[p.material[idx[0]]];
   if (!mat.has_strength() && k0 != 1.0)
-    geo.fail("k0", fmt::format("material \"{}\" of body \"{}\" has no strength (no deviatoric stress): expected k0 = 1",
+    geo.fail("k0", fmt::format("material \"{}\" of {} has no strength (no deviatoric stress): expected k0 = 1",
                                mat.name(), owner));
-  if (sim.axisymmetric && up[0] != 0.0)
+  if (axisymmetric && up[0] != 0.0)
     geo.fail("surface", "axisymmetric gravity must act along the axis (acceleration = [0, g])");
-  const double rho_ref = p.pt.rho[idx[0]];
-  const double e = p.pt.e[idx[0]];
   // EOS pressure at density r (fresh history: the point is first placed at r).
   auto eos_p = [&](double r) {
     PointState st;
@@ -142,7 +139,7 @@ void apply_geostatic(const Params& geo, Simulation<D>& sim, uint16_t body, const
     for (int k = 0; k < 60 && eos_p(lo) > target; ++k) lo *= 0.98;
     for (int k = 0; k < 200 && eos_p(hi) < target; ++k) hi *= 1.02;
     if (eos_p(lo) > target || eos_p(hi) < target)
-      geo.fail("surface", fmt::format("the EOS of material \"{}\" (body \"{}\") does not reach the geostatic pressure "
+      geo.fail("surface", fmt::format("the EOS of material \"{}\" ({}) does not reach the geostatic pressure "
                                       "{:.4g} Pa between {:.4g} and {:.4g} kg/m3",
                                       mat.name(), owner, target, lo, hi));
     for (int it = 0; it < 80 && hi - lo > 1e-13 * hi; ++it) {
@@ -153,21 +150,94 @@ void apply_geostatic(const Params& geo, Simulation<D>& sim, uint16_t body, const
   };
   const GeostaticProfile prof(gmag, k0, max_depth, density_for);
   const double mean = (1.0 + 2.0 * k0) / 3.0;
-  for (size_t i : idx) {
-    const double d = surface - dot(p.x[i], up);
-    const double sv = prof.vertical(d);  // |sigma_v|, compression
+  std::vector<GeostaticPoint> out(x.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double sv = prof.vertical(surface - dot(x[i], up));  // |sigma_v|, compression
     const double pr = mean * sv;
-    const double rho = density_for(pr);
     // sigma = -K0 sv I - (1 - K0) sv u u  (3x3, u in the first D components)
     Sym3 sig = Sym3::diagonal(-k0 * sv);
     for (int a = 0; a < D; ++a)
       for (int b = a; b < D; ++b) sig(a, b) += -(1.0 - k0) * sv * up[a] * up[b];
-    Sym3 s = sig;
-    s[0] += pr; s[1] += pr; s[2] += pr;
-    p.m[i] *= rho / p.pt.rho[i];  // same lattice volume
-    p.pt.rho[i] = rho;
-    p.pt.p[i] = pr;
-    p.pt.s[i] = mat.has_strength() ? s : Sym3{};
+    Sym3 dev = sig;
+    dev[0] += pr; dev[1] += pr; dev[2] += pr;
+    out[i].rho = density_for(pr);
+    out[i].p = pr;
+    out[i].s = mat.has_strength() ? dev : Sym3{};
+  }
+  return out;
+}
+
+}  // namespace
+
+template <int D>
+void apply_geostatic(const Params& geo, Simulation<D>& sim, uint16_t body, const std::string& owner, const Vec<D>& g) {
+  auto& sph = *sim.sph;
+  auto& p = sph.p;
+  std::vector<size_t> idx;
+  std::vector<Vec<D>> x;
+  double spacing = 0.0;
+  for (size_t i = 0; i < p.x.size(); ++i) {
+    if (p.body[i] != body) continue;
+    idx.push_back(i);
+    x.push_back(p.x[i]);
+    spacing = std::max(spacing, p.h0[i] / sph.options().h_factor);
+  }
+  if (idx.empty()) return;
+  const Material& mat = *sph.materials()[p.material[idx[0]]];
+  const auto st = geostatic_states<D>(geo, mat, p.pt.rho[idx[0]], p.pt.e[idx[0]], x, spacing,
+                                      fmt::format("body \"{}\"", owner), g, sim.axisymmetric);
+  for (size_t k = 0; k < idx.size(); ++k) {
+    const size_t i = idx[k];
+    p.m[i] *= st[k].rho / p.pt.rho[i];  // same lattice volume
+    p.pt.rho[i] = st[k].rho;
+    p.pt.p[i] = st[k].p;
+    p.pt.s[i] = st[k].s;
+  }
+}
+
+template <int D>
+void apply_geostatic_fe(const Params& geo, FeBody<D>& fe, int part, const Vec<D>& g) {
+  const FePart& fp = fe.parts[part];
+  const Material& mat = *fp.material;
+  const std::string owner = fmt::format("part \"{}\"", fp.name);
+  std::vector<Vec<D>> x;             // element centres
+  std::vector<std::pair<size_t, size_t>> where;
+  double spacing = 0.0, top = -std::numeric_limits<double>::infinity(), top_node = top;
+  const Vec<D> up = g * (-1.0 / std::max(norm(g), 1e-300));
+  for (size_t bi = 0; bi < fe.blocks.size(); ++bi) {
+    const FeBlock& b = fe.blocks[bi];
+    if (b.part != part || b.type == ElementType::Truss2) continue;
+    const int npe = b.nodes_per();
+    for (size_t e = 0; e < b.size(); ++e) {
+      Vec<D> c{};
+      for (int k = 0; k < npe; ++k) {
+        const Vec<D>& xn = fe.nodes.x0[b.conn[e * npe + k]];
+        c += xn;
+        top_node = std::max(top_node, dot(xn, up));
+      }
+      c *= 1.0 / npe;
+      top = std::max(top, dot(c, up));
+      x.push_back(c);
+      where.push_back({bi, e});
+    }
+  }
+  if (x.empty()) geo.fail("surface", fmt::format("{} has no solid elements to take a geostatic stress", owner));
+  spacing = 2.0 * (top_node - top);  // about one element: nodes may reach the surface, centres lie below it
+  const PointState first = fe.blocks[where[0].first].pt.gather(where[0].second);
+  const auto st = geostatic_states<D>(geo, mat, first.rho, first.e, x, spacing, owner, g, fe.axisymmetric());
+  for (size_t k = 0; k < where.size(); ++k) {
+    auto [bi, e] = where[k];
+    FeBlock& b = fe.blocks[bi];
+    const int npe = b.nodes_per();
+    const double m_new = st[k].rho * b.vol0[e];  // the mesh is drawn in the compressed state
+    for (int c = 0; c < npe; ++c) fe.nodes.m[b.conn[e * npe + c]] += (m_new - b.mass[e]) / npe;
+    b.mass[e] = m_new;
+    PointState ps = b.pt.gather(e);
+    ps.rho = st[k].rho;
+    mat.init(ps);  // fresh history at the geostatic density
+    ps.p = st[k].p;
+    ps.s = st[k].s;
+    b.pt.scatter(e, ps);
   }
 }
 
@@ -184,12 +254,26 @@ void add_gravity(const Params& root, Simulation<D>& sim, const std::vector<std::
                                              body_names[b]));
     apply_geostatic<D>(geo, sim, static_cast<uint16_t>(b), body_names[b], *g);
   }
+  for (const auto& tp : root.tables("parts")) {
+    const Params& pt = *tp;
+    if (!pt.has("geostatic")) continue;
+    const Params& geo = pt.table("geostatic");
+    const std::string name = pt.string("name");
+    if (!g) pt.fail("geostatic", fmt::format("part \"{}\": a geostatic stress needs [gravity] acceleration = [...]", name));
+    FeBody<D>* fe = nullptr;
+    for (auto& b : sim.other_bodies)
+      if (auto* f = dynamic_cast<FeBody<D>*>(b.get())) fe = f;
+    const int part = fe ? fe->part_index(name) : -1;
+    if (part < 0) pt.fail("geostatic", fmt::format("part \"{}\" was not built", name));
+    apply_geostatic_fe<D>(geo, *fe, part, *g);
+  }
 }
 
 #define BASTION_GRAVITY(D)                                                                                         \
   template class Gravity<D>;                                                                                       \
   template std::optional<Vec<D>> read_gravity<D>(const Params&);                                                   \
   template void apply_geostatic<D>(const Params&, Simulation<D>&, uint16_t, const std::string&, const Vec<D>&);    \
+  template void apply_geostatic_fe<D>(const Params&, FeBody<D>&, int, const Vec<D>&);                            \
   template void add_gravity<D>(const Params&, Simulation<D>&, const std::vector<std::shared_ptr<Params>>&,          \
                                const std::vector<std::string>&);
 BASTION_GRAVITY(1)

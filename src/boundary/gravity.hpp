@@ -17,10 +17,16 @@
 // of the body), so the column's weight and its stress match. A hydrodynamic material (no
 // strength) carries no deviator and needs K0 = 1.
 //
+// FE parts take the same state at their element centres; their element masses become rho(d)
+// times the mesh volume (the mesh is drawn in the compressed state) and the node masses are
+// re-lumped, so the weight the nodes carry is the weight the stress holds up. A transmitting
+// boundary on such a part holds the initial stress and the weight of its face nodes
+// (boundary/transmitting.hpp), so the whole model starts in equilibrium.
+//
 // Scenario:
 //   [gravity]
 //   acceleration = [0, -9.81]                 m/s2 (dimension components)
-//   [[bodies]]
+//   [[bodies]] or [[parts]]
 //   geostatic = { surface = 10.0, k0 = 0.5 }  surface: ground level (m, along u); k0 [0.5]
 #include <functional>
 #include <memory>
@@ -29,6 +35,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "core/tensor.hpp"
 #include "core/vec.hpp"
 #include "solver/interaction.hpp"
 #include "solver/simulation.hpp"
@@ -73,6 +80,16 @@ class GeostaticProfile {
   std::vector<double> s_;  // |sigma_v| at k dz
 };
 
+/// Geostatic state of one material point.
+struct GeostaticPoint {
+  double rho = 0.0;  // kg/m3
+  double p = 0.0;    // Pa, compression positive
+  Sym3 s;            // deviator, Pa
+};
+
+template <int D>
+class FeBody;
+
 /// [gravity] acceleration, if the table is there.
 template <int D>
 std::optional<Vec<D>> read_gravity(const Params& root);
@@ -82,7 +99,11 @@ std::optional<Vec<D>> read_gravity(const Params& root);
 template <int D>
 void apply_geostatic(const Params& geo, Simulation<D>& sim, uint16_t body, const std::string& owner, const Vec<D>& g);
 
-/// From the scenario: [gravity] (adds the interaction) and every [[bodies]] `geostatic` table
+/// The same for the solid elements of FE part `part`: density, stress and masses.
+template <int D>
+void apply_geostatic_fe(const Params& geo, FeBody<D>& fe, int part, const Vec<D>& g);
+
+/// From the scenario: [gravity] (adds the interaction), every [[bodies]] and [[parts]] `geostatic` table
 /// (body_tables in body order). A geostatic table without [gravity] is an InputError.
 template <int D>
 void add_gravity(const Params& root, Simulation<D>& sim, const std::vector<std::shared_ptr<Params>>& body_tables,

@@ -1,7 +1,9 @@
 #include "boundary/transmitting.hpp"
 
 #include <cmath>
+#include <map>
 
+#include "boundary/gravity.hpp"
 #include "solver/simulation.hpp"
 
 namespace bastion {
@@ -17,10 +19,24 @@ TransmittingBoundary<D>::TransmittingBoundary(std::string name, FeNodes<D>& node
 }
 
 template <int D>
-void TransmittingBoundary<D>::setup(Simulation<D>&) {
+void TransmittingBoundary<D>::setup(Simulation<D>& sim) {
   // Simulation::initialize computes the bodies' internal forces before the interactions'
-  // set-up: f holds the initial internal force of each face node here.
-  for (size_t k = 0; k < idx_.nodes.size(); ++k) f_ref_[k] = opt_.initial_reference ? -n_->f[idx_.nodes[k]] : Vec<D>{};
+  // set-up: f holds the initial internal force of each face node here. Under gravity the face
+  // also holds up its nodes' weight (a geostatic start stays at rest).
+  // A node on several transmitting faces (a corner of the model) is held once: each boundary
+  // takes its share.
+  Vec<D> g{};
+  std::map<int, int> holders;
+  for (const auto& i : sim.interactions) {
+    if (const auto* grav = dynamic_cast<const Gravity<D>*>(i.get())) g += grav->acceleration();
+    if (const auto* tb = dynamic_cast<const TransmittingBoundary<D>*>(i.get()); tb && tb->n_ == n_ && tb->opt_.initial_reference)
+      for (int n : tb->idx_.nodes) holders[n]++;
+  }
+  for (size_t k = 0; k < idx_.nodes.size(); ++k) {
+    const int n = idx_.nodes[k];
+    const double share = 1.0 / std::max(1, holders[n]);
+    f_ref_[k] = opt_.initial_reference ? -share * (n_->f[n] + n_->m[n] * g) : Vec<D>{};
+  }
 }
 
 template <int D>

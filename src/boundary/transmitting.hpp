@@ -15,9 +15,9 @@
 // omega dt < 2 (sqrt(1 + xi^2) - xi), about 1.0 here, while omega dt reaches 1.3 at
 // CFL 0.9); the implicit one is stable for any dt and absorbs better.
 // Reference state: by default p_ref is the initial stress on the face, taken as the nodal
-// force that holds the initial state (F_ref,i = -f_i at set-up, f_i the body's initial internal
-// force on the face nodes; zero for a stress-free start); `reference_pressure = p` replaces it
-// by a uniform pressure (F_ref,i = -p S_i). u_ref = 0 unless given. The work of the boundary
+// force that holds the initial state (F_ref,i = -f_i - m_i g at set-up, f_i the body's initial
+// internal force on the face nodes, m_i g their weight under [gravity], else g = 0; zero for a
+// stress-free start); `reference_pressure = p` replaces it by a uniform pressure (F_ref,i = -p S_i). u_ref = 0 unless given. The work of the boundary
 // (energy carried out of the model, negative) accumulates into EnergyReport::external_work.
 //
 // Scenario:

@@ -17,7 +17,8 @@ const char* type_name(const Params::Value& v) {
     case 3: return "an array of numbers";
     case 4: return "a table";
     case 5: return "an array of tables";
-    default: return "an array of number arrays";
+    case 6: return "an array of number arrays";
+    default: return "an array of strings";
   }
 }
 }  // namespace
@@ -159,6 +160,13 @@ std::vector<double> Params::numbers(const std::string& key, size_t n) const {
   auto v = numbers(key);
   if (v.size() != n) fail(key, fmt::format("found {} numbers, expected {}", v.size(), n));
   return v;
+}
+
+std::vector<std::string> Params::strings(const std::string& key) const {
+  const Entry& e = require(key, "an array of strings");
+  if (auto* r = std::get_if<std::vector<std::string>>(&e.value)) return *r;
+  if (auto* v = std::get_if<std::vector<double>>(&e.value); v && v->empty()) return {};
+  fail(key, fmt::format("found {}, expected an array of strings", type_name(e.value)));
 }
 
 std::vector<std::vector<double>> Params::rows(const std::string& key, size_t width) const {

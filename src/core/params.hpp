@@ -17,7 +17,8 @@ namespace bastion {
 class Params {
  public:
   using Value = std::variant<double, std::string, bool, std::vector<double>, std::shared_ptr<Params>,
-                             std::vector<std::shared_ptr<Params>>, std::vector<std::vector<double>>>;
+                             std::vector<std::shared_ptr<Params>>, std::vector<std::vector<double>>,
+                             std::vector<std::string>>;
   struct Entry {
     Value value;
     SourceLoc loc;
@@ -57,6 +58,8 @@ class Params {
   std::vector<double> numbers(const std::string& key) const;
   /// Array of exactly n numbers.
   std::vector<double> numbers(const std::string& key, size_t n) const;
+  /// Array of strings (an empty array is an empty list).
+  std::vector<std::string> strings(const std::string& key) const;
   /// Array of arrays of exactly `width` numbers each, e.g. a table curve = [[t0, v0], [t1, v1]].
   std::vector<std::vector<double>> rows(const std::string& key, size_t width) const;
   const Params& table(const std::string& key) const;

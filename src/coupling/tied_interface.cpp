@@ -180,6 +180,7 @@ void TiedInterface<D>::setup(Simulation<D>& sim) {
       throw InputError(opt_.where, "sph_body",
                        fmt::format("found \"{}\", expected an SPH body defined under [[bodies]]", opt_.sph_body));
     const uint16_t body = static_cast<uint16_t>(bit - names.begin());
+    body_ = body;
     const int part = fe_->part_index(opt_.part);
     if (part < 0) throw InputError(opt_.where, "part", fmt::format("found \"{}\", expected a part defined under [[parts]]", opt_.part));
     ring_ = fe_->axisymmetric() ? 2.0 * std::numbers::pi : 1.0;
@@ -350,11 +351,14 @@ void TiedInterface<D>::refresh_indices(const Particles<D>& p) {
   bool ok = true;
   for (const auto& bd : bind_)
     if (bd.index >= p.n_real || p.id[bd.index] != bd.id) { ok = false; break; }
+  for (size_t k = 0; ok && k < near_id_.size(); ++k)
+    if (near_idx_[k] >= p.n_real || p.id[near_idx_[k]] != near_id_[k]) ok = false;
   if (ok) return;
   std::unordered_map<uint32_t, size_t> where;
   where.reserve(p.n_real);
   for (size_t i = 0; i < p.n_real; ++i) where[p.id[i]] = i;
   for (auto& bd : bind_) bd.index = where.at(bd.id);
+  for (size_t k = 0; k < near_id_.size(); ++k) near_idx_[k] = where.at(near_id_[k]);
 }
 
 template <int D>
@@ -363,19 +367,86 @@ void TiedInterface<D>::prepare(Simulation<D>& sim, double) {
 }
 
 template <int D>
+void TiedInterface<D>::record_particle_residual(Simulation<D>& sim) {
+  // Particles of the body within two kernel supports (4 h) of a tied particle: those whose
+  // sums miss the FE side, and those whose sums use their B^-1 (corrected gradients), found
+  // through a cell grid over the tied particles; the tied ones are corrected at their nodes.
+  auto& p = sim.sph->p;
+  double hmax = 0.0;
+  for (size_t i = 0; i < p.n_real; ++i)
+    if (p.body[i] == body_) hmax = std::max(hmax, p.h[i]);
+  const double cell = 4.0 * hmax;
+  if (!(cell > 0.0)) return;
+  auto key = [&](const Vec<D>& x) {
+    std::array<long, 3> c{0, 0, 0};
+    for (int k = 0; k < D; ++k) c[k] = static_cast<long>(std::floor(x[k] / cell));
+    return c;
+  };
+  std::map<std::array<long, 3>, std::vector<size_t>> grid;
+  std::vector<uint8_t> tied(p.n_real, 0);
+  for (const auto& bd : bind_) {
+    grid[key(p.x[bd.index])].push_back(bd.index);
+    tied[bd.index] = 1;
+  }
+  for (size_t i = 0; i < p.n_real; ++i) {
+    if (p.body[i] != body_ || tied[i] || (p.pt.status[i] & kEroded)) continue;
+    const auto c = key(p.x[i]);
+    const double reach2 = 16.0 * p.h[i] * p.h[i];
+    bool near = false;
+    for (int dx = -1; dx <= 1 && !near; ++dx)
+      for (int dy = -1; dy <= 1 && !near; ++dy)
+        for (int dz = (D == 3 ? -1 : 0); dz <= (D == 3 ? 1 : 0) && !near; ++dz) {
+          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (size_t t : it->second)
+            if (norm2(p.x[t] - p.x[i]) < reach2) { near = true; break; }
+        }
+    if (!near) continue;
+    near_id_.push_back(p.id[i]);
+    near_idx_.push_back(i);
+    near_f_.push_back(-p.m[i] * p.a[i]);
+    near_x0_.push_back(p.x[i]);
+    res_p_ = std::max(res_p_, norm(p.a[i]));
+  }
+}
+
+template <int D>
 void TiedInterface<D>::forces(Simulation<D>& sim, double) {
   refresh_indices(sim.sph->p);
-  const auto& p = sim.sph->p;
+  auto& p = sim.sph->p;
+  if (opt_.initial_equilibrium && !recorded_p_) {
+    record_particle_residual(sim);
+    recorded_p_ = true;
+  }
+  for (size_t k = 0; k < near_idx_.size(); ++k) {
+    const size_t i = near_idx_[k];
+    if (!(p.pt.status[i] & kEroded)) p.a[i] += (1.0 / p.m[i]) * near_f_[k];
+  }
   auto& f = fe_->nodes.f;
   for (const auto& bd : bind_) {
     const Vec<D> F = (p.m[bd.index] / ring_) * p.a[bd.index];
     for (int k = 0; k < bd.count; ++k) f[bd.node[k]] += bd.w[k] * F;
   }
+  for (size_t s = 0; s < node_f_.size(); ++s) f[nodes_[s]] += node_f_[s];
 }
 
 template <int D>
 void TiedInterface<D>::constrain(Simulation<D>& sim, double) {
   auto& n = fe_->nodes;
+  if (opt_.initial_equilibrium && !recorded_n_) {
+    // Every force on the tied nodes is in f now (bodies, boundaries, gravity, the particles').
+    node_f_.assign(nodes_.size(), Vec<D>{});
+    node_x0_.assign(nodes_.size(), Vec<D>{});
+    for (size_t s = 0; s < nodes_.size(); ++s) {
+      const int i = nodes_[s];
+      node_f_[s] = -n.f[i];
+      node_x0_[s] = n.x[i];
+      n.f[i] = Vec<D>{};
+      const double m = n.m[i] + madd_[s];
+      if (m > 0.0) res_n_ = std::max(res_n_, norm(node_f_[s]) / m);
+    }
+    recorded_n_ = true;
+  }
   for (size_t s = 0; s < nodes_.size(); ++s) {
     const int i = nodes_[s];
     const double m = n.m[i] + madd_[s];
@@ -394,6 +465,22 @@ void TiedInterface<D>::constrain(Simulation<D>& sim, double) {
     p.a[bd.index] = a;
     p.v[bd.index] = v;
   }
+}
+
+template <int D>
+double TiedInterface<D>::correction_work(const Simulation<D>& sim) const {
+  // Constant forces: W = F . (x - x0), whole-body units (FE nodes per radian times 2 pi).
+  const auto& p = sim.sph->p;
+  double w = 0.0;
+  for (size_t k = 0; k < near_idx_.size(); ++k) w += dot(near_f_[k], p.x[near_idx_[k]] - near_x0_[k]);
+  double wn = 0.0;
+  for (size_t s = 0; s < node_f_.size(); ++s) wn += dot(node_f_[s], fe_->nodes.x[nodes_[s]] - node_x0_[s]);
+  return w + wn * ring_;
+}
+
+template <int D>
+void TiedInterface<D>::end_step(Simulation<D>& sim, double) {
+  if (!near_idx_.empty() || !node_f_.empty()) work_ = correction_work(sim);
 }
 
 template class TiedInterface<1>;

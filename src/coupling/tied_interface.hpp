@@ -40,6 +40,19 @@
 // incident particle velocity (tests/verification/coupling_tied_wave_test.cpp), an overlap of 3
 // particle rows (SPH body to x = 0.515 m) 14 %. Overlap binding is kept for set-ups that need
 // it (and is tested for exact interpolation and momentum), but it is not the recommended tie.
+// Initial equilibrium (`initial_equilibrium`, default on): the SPH sums of the particles within
+// one kernel support of the interface miss the FE side (no particles there), so a pre-stressed
+// interface (geostatic soil) is not in equilibrium at t = 0: measured on the 20 mm version of
+// examples/charge-in-soil.toml, the hole-face nodes start at -99.6 m/s2, the second and third
+// particle rows at +96 and +39 m/s2 (tied row -93). At the first force evaluation the tie
+// records that residual, F0_i = m_i a_i(0) of each particle of the body within 4 h_i of a tied
+// particle (SPH forces and gravity; 4 h: the particles that miss the FE side and those whose
+// sums use their corrected gradients) and f0_k of each tied node (all forces on it), and applies
+// -F0, -f0 as constant forces from then on (their work is external work), so the model starts
+// at rest; later changes of stress still cross the interface through the face tie alone. For
+// an unstressed start at rest the residual is zero and nothing changes. A consistent interface
+// (ghost particles carrying the FE state into the SPH sums) would remove the cause; it is not
+// built yet.
 // Initial velocities: setup() gives each bound particle the interpolated FE velocity.
 // Order: a prescribed-velocity boundary on a tied node must come after the tie to win.
 //
@@ -50,6 +63,7 @@
 //   faces     = "xmin"         optional face set of the part (default: all its boundary faces)
 //   tolerance = 0.002          optional, m: largest particle-face distance bound
 //                              [0.6 particle spacings]
+//   initial_equilibrium = true optional: cancel the t = 0 residual of the interface (above)
 //   A tie that binds no particle (bodies that do not touch) is an InputError naming the tie.
 #include <string>
 #include <vector>
@@ -69,6 +83,7 @@ class TiedInterface final : public Interaction<D> {
     std::string part;
     std::string face_set;     // empty: every boundary face of the part
     double tolerance = -1.0;  // m; < 0: 0.6 particle spacings
+    bool initial_equilibrium = true;
     SourceLoc where;          // the [[ties]] table, for InputErrors raised in setup()
   };
   static constexpr int kMaxNodes = D == 3 ? 8 : 4;
@@ -87,6 +102,15 @@ class TiedInterface final : public Interaction<D> {
   void prepare(Simulation<D>& sim, double time) override;
   void forces(Simulation<D>& sim, double time) override;
   void constrain(Simulation<D>& sim, double time) override;
+  void end_step(Simulation<D>& sim, double dt) override;
+  EnergyReport energy() const override {
+    EnergyReport e;
+    e.external_work = work_;
+    return e;
+  }
+  /// Largest |residual acceleration| cancelled at t = 0 (m/s2): SPH particles, tied FE nodes.
+  double residual_particles() const { return res_p_; }
+  double residual_nodes() const { return res_n_; }
 
   const std::vector<Binding>& bindings() const { return bind_; }
   size_t element_bound() const { return n_elem_; }
@@ -94,6 +118,8 @@ class TiedInterface final : public Interaction<D> {
 
  private:
   void refresh_indices(const Particles<D>& p);
+  void record_particle_residual(Simulation<D>& sim);
+  double correction_work(const Simulation<D>& sim) const;
   Options opt_;
   FeBody<D>* fe_;
   std::vector<Binding> bind_;
@@ -102,6 +128,14 @@ class TiedInterface final : public Interaction<D> {
   std::vector<int> slot_;         // node -> position in nodes_ (-1)
   size_t n_elem_ = 0;
   double ring_ = 1.0;
+  uint16_t body_ = 0;
+  // Initial-equilibrium corrections: particles by id (index refreshed like the bindings).
+  bool recorded_p_ = false, recorded_n_ = false;
+  std::vector<uint32_t> near_id_;
+  std::vector<size_t> near_idx_;
+  std::vector<Vec<D>> near_f_, near_x0_;  // correction force (N, whole ring) and start position
+  std::vector<Vec<D>> node_f_, node_x0_;  // per node of nodes_ (node units)
+  double work_ = 0.0, res_p_ = 0.0, res_n_ = 0.0;
 };
 
 }  // namespace bastion

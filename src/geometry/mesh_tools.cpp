@@ -1,8 +1,10 @@
 #include "geometry/mesh_tools.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace bastion {
 
@@ -152,6 +154,93 @@ std::vector<std::pair<std::string, size_t>> orient_face_sets(Mesh<D>& mesh) {
 }
 
 template <int D>
+size_t remove_elements(Mesh<D>& mesh, const std::function<bool(const Vec<D>&)>& remove, const std::string& cut_set) {
+  if constexpr (D == 1) {
+    return 0;
+  } else {
+    const ElementType solid = D == 2 ? ElementType::Quad4 : ElementType::Hex8;
+    // Local faces of a quad (edges) and a hex (VTK order), as corner indices.
+    static const std::vector<std::vector<int>> kQuadFaces = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+    static const std::vector<std::vector<int>> kHexFaces = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                            {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    const auto& local = D == 2 ? kQuadFaces : kHexFaces;
+    using Key = std::array<int, 4>;
+    auto key_of = [](std::vector<int> f) {
+      std::sort(f.begin(), f.end());
+      Key k{-1, -1, -1, -1};
+      std::copy(f.begin(), f.end(), k.begin());
+      return k;
+    };
+    // Face -> (kept users, removed users), over every solid element.
+    struct Use { int kept = 0, removed = 0; std::vector<int> nodes; };
+    std::map<Key, Use> faces;
+    size_t removed = 0;
+    for (auto& blk : mesh.blocks) {
+      if (blk.type != solid) continue;
+      const int n = nodes_per_element(blk.type);
+      std::vector<int> kept_conn;
+      for (size_t e = 0; e < blk.size(); ++e) {
+        const int* c = blk.connectivity.data() + n * e;
+        Vec<D> centroid{};
+        for (int k = 0; k < n; ++k) centroid += mesh.nodes[c[k]];
+        centroid *= 1.0 / n;
+        const bool gone = remove(centroid);
+        for (const auto& lf : local) {
+          std::vector<int> f;
+          for (int k : lf) f.push_back(c[k]);
+          Use& u = faces[key_of(f)];
+          (gone ? u.removed : u.kept)++;
+          if (!gone) u.nodes = f;
+        }
+        if (gone) ++removed;
+        else kept_conn.insert(kept_conn.end(), c, c + n);
+      }
+      blk.connectivity = std::move(kept_conn);
+    }
+    // Existing face sets keep only faces a kept element still holds.
+    for (auto& [name, fs] : mesh.face_sets) {
+      std::vector<std::vector<int>> kept;
+      for (auto& f : fs) {
+        auto it = faces.find(key_of(f));
+        if (it == faces.end() || it->second.kept > 0) kept.push_back(f);
+      }
+      fs = std::move(kept);
+    }
+    // The cut: faces between a kept and a removed element.
+    std::vector<std::vector<int>> cut;
+    for (const auto& [k, u] : faces)
+      if (u.kept == 1 && u.removed >= 1) cut.push_back(u.nodes);
+    mesh.face_sets[cut_set] = cut;
+    std::vector<int> cut_nodes;
+    for (const auto& f : cut) cut_nodes.insert(cut_nodes.end(), f.begin(), f.end());
+    std::sort(cut_nodes.begin(), cut_nodes.end());
+    cut_nodes.erase(std::unique(cut_nodes.begin(), cut_nodes.end()), cut_nodes.end());
+    mesh.node_sets[cut_set] = cut_nodes;
+    // Drop unused nodes, renumber.
+    std::vector<int> remap(mesh.nodes.size(), -1);
+    for (const auto& blk : mesh.blocks)
+      for (int nd : blk.connectivity) remap[nd] = 0;
+    std::vector<Vec<D>> nodes;
+    for (size_t i = 0; i < remap.size(); ++i)
+      if (remap[i] == 0) { remap[i] = static_cast<int>(nodes.size()); nodes.push_back(mesh.nodes[i]); }
+    mesh.nodes = std::move(nodes);
+    for (auto& blk : mesh.blocks)
+      for (int& nd : blk.connectivity) nd = remap[nd];
+    for (auto& [name, ns] : mesh.node_sets) {
+      std::vector<int> kept;
+      for (int nd : ns)
+        if (remap[nd] >= 0) kept.push_back(remap[nd]);
+      ns = std::move(kept);
+    }
+    for (auto& [name, fs] : mesh.face_sets)
+      for (auto& f : fs)
+        for (int& nd : f) nd = remap[nd];
+    orient_face_sets(mesh);
+    return removed;
+  }
+}
+
+template <int D>
 size_t count_elements(const Mesh<D>& mesh, ElementType type) {
   size_t n = 0;
   for (const auto& b : mesh.blocks)
@@ -164,7 +253,8 @@ size_t count_elements(const Mesh<D>& mesh, ElementType type) {
   template std::pair<int, long> find_inverted<D>(const Mesh<D>&);                                 \
   template Vec<D> face_area_normal<D>(const std::vector<Vec<D>>&, const std::vector<int>&);       \
   template std::vector<std::pair<std::string, size_t>> orient_face_sets<D>(Mesh<D>&);            \
-  template size_t count_elements<D>(const Mesh<D>&, ElementType);
+  template size_t count_elements<D>(const Mesh<D>&, ElementType);                               \
+  template size_t remove_elements<D>(Mesh<D>&, const std::function<bool(const Vec<D>&)>&, const std::string&);
 BASTION_MESH_TOOLS(1)
 BASTION_MESH_TOOLS(2)
 BASTION_MESH_TOOLS(3)

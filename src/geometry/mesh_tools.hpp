@@ -6,6 +6,7 @@
 // points away from the element it bounds. 2D: edge (a, b) has outward normal (dy, -dx) with
 // (dx, dy) = x_b - x_a (the body lies on the left, boundary traversed counter-clockwise).
 // 3D: quad (a, b, c, d) has outward normal (x_c - x_a) x (x_d - x_b) (right-hand rule).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,14 @@ Vec<D> face_area_normal(const std::vector<Vec<D>>& x, const std::vector<int>& fa
 /// nodes. Returns (face set, face index) of the faces that no element holds (left as they were).
 template <int D>
 std::vector<std::pair<std::string, size_t>> orient_face_sets(Mesh<D>& mesh);
+
+/// Remove the solid elements (quads 2D, hexes 3D) for which remove(centroid) is true, e.g. the
+/// region an SPH body fills inside an FE buffer. Faces of the kept elements that the removed
+/// ones shared become face set `cut_set` (outward from the kept elements, so into the hole;
+/// node set of the same name); faces of removed elements leave every face set; nodes no element
+/// uses any more are dropped and every set renumbered. Returns the number removed.
+template <int D>
+size_t remove_elements(Mesh<D>& mesh, const std::function<bool(const Vec<D>&)>& remove, const std::string& cut_set);
 
 /// Number of elements of a mesh (all blocks) of one type.
 template <int D>

@@ -53,6 +53,20 @@ std::vector<double> axis_coordinates(double lo, double hi, const AxisGrading& g)
   const double L = hi - lo;
   std::vector<double> x;
   using K = AxisGrading::Kind;
+  if (g.kind == K::Explicit) {
+    const auto& c = g.coordinates;
+    const double tol = 1e-9 * L;
+    if (c.size() < 2) throw std::invalid_argument("coordinates needs at least two values (the ends)");
+    if (std::abs(c.front() - lo) > tol || std::abs(c.back() - hi) > tol)
+      throw std::invalid_argument(fmt::format("coordinates run from {} to {}, expected from {} to {}", c.front(),
+                                              c.back(), lo, hi));
+    for (size_t i = 1; i < c.size(); ++i)
+      if (!(c[i] > c[i - 1])) throw std::invalid_argument(fmt::format("coordinates must increase: {} follows {}", c[i], c[i - 1]));
+    x = c;
+    x.front() = lo;
+    x.back() = hi;
+    return x;
+  }
   if (g.kind == K::Geometric || (g.kind == K::Uniform && g.cells > 0)) {
     if (!g.through.empty())
       throw std::invalid_argument("'through' needs a size or focus grading (cells fixes the element count)");
@@ -199,17 +213,45 @@ template <int D>
 Mesh<D> structured_mesh(const BlockSpec<D>& spec) {
   std::array<std::vector<double>, D> coords;
   for (int k = 0; k < D; ++k) coords[k] = axis_coordinates(spec.lo[k], spec.hi[k], spec.axes[k]);
-  return structured_mesh<D>(coords, spec.part);
+  Mesh<D> m = structured_mesh<D>(coords, spec.part);
+  if (spec.has_hole) {
+    const auto lo = spec.hole_lo, hi = spec.hole_hi;
+    const size_t gone = remove_elements<D>(
+        m,
+        [&](const Vec<D>& c) {
+          for (int k = 0; k < D; ++k)
+            if (c[k] < lo[k] || c[k] > hi[k]) return false;
+          return true;
+        },
+        "hole");
+    if (gone == 0) throw std::invalid_argument("the hole holds no element centre: expected a hole larger than an element");
+    if (count_elements<D>(m, D == 2 ? ElementType::Quad4 : ElementType::Hex8) == 0)
+      throw std::invalid_argument("the hole covers the whole block: expected elements left around it");
+  }
+  return m;
 }
 
 AxisGrading read_axis_grading(const Params& t, double lo, double hi) {
   AxisGrading g;
   const bool has_focus = t.has("focus") || t.has("min_size") || t.has("max_size") || t.has("growth");
   const bool has_cells = t.has("cells"), has_size = t.has("size"), has_ratio = t.has("ratio");
-  const int kinds = (has_focus ? 1 : 0) + (has_cells ? 1 : 0) + (has_size ? 1 : 0);
+  const bool has_coords = t.has("coordinates");
+  const int kinds = (has_focus ? 1 : 0) + (has_cells ? 1 : 0) + (has_size ? 1 : 0) + (has_coords ? 1 : 0);
   if (kinds != 1)
-    t.fail(has_cells ? "cells" : (has_size ? "size" : "focus"),
-           "expected exactly one of: cells (with optional ratio), size, or focus with min_size, max_size and growth");
+    t.fail(has_cells ? "cells" : (has_size ? "size" : (has_coords ? "coordinates" : "focus")),
+           "expected exactly one of: cells (with optional ratio), size, focus with min_size, max_size and growth, "
+           "or coordinates");
+  if (has_coords) {
+    g.kind = AxisGrading::Kind::Explicit;
+    g.coordinates = t.numbers("coordinates");
+    try {
+      axis_coordinates(lo, hi, g);
+    } catch (const std::invalid_argument& e) {
+      t.fail("coordinates", e.what());
+    }
+    if (t.has("through")) t.fail("through", "coordinates already lists every mesh line: expected no through");
+    return g;
+  }
   if (has_ratio && !has_cells) t.fail("ratio", "ratio needs cells (geometric grading of a given element count)");
   if (has_cells) {
     g.cells = t.integer("cells", 1, 1, 100000000);
@@ -274,10 +316,21 @@ Mesh<D> structured_mesh_from_params(const Params& t, const std::string& default_
                            axis_names[k], axis_names[k]));
       }
     }
+    if (t.has("hole")) {
+      const Params& h = t.table("hole");
+      const auto a = h.numbers("min", D), b = h.numbers("max", D);
+      spec.has_hole = true;
+      for (int k = 0; k < D; ++k) {
+        spec.hole_lo[k] = a[k];
+        spec.hole_hi[k] = b[k];
+        if (!(b[k] > a[k])) h.fail("max", fmt::format("found max[{}] = {} <= min[{}] = {}, expected max > min", k, b[k], k, a[k]));
+      }
+    }
     try {
       return structured_mesh<D>(spec);
     } catch (const std::invalid_argument& e) {
-      t.fail("type", e.what());
+      const std::string what = e.what();
+      t.fail(spec.has_hole && what.find("hole") != std::string::npos ? "hole" : "type", what);
     }
   }
 }

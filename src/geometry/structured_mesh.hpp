@@ -13,6 +13,8 @@
 //              by g from h0 at xf gives (element k at distance h0 (g^k - 1) / (g - 1) has size
 //              h0 g^k); nodes are placed at equal steps of s(x) = int dx / h(x), so neighbour
 //              ratios stay within g (up to rounding of the element count)
+//   explicit   `coordinates = [x0, x1, ..., xn]`: the mesh lines themselves (strictly
+//              increasing, x0 = lo, xn = hi), e.g. from a generator that grades its own way
 // plus `through = [x1, x2, ...]`: coordinates that must be mesh lines (interfaces, bar
 // positions, gauges). Each interval between them is meshed with the same size field.
 //
@@ -23,6 +25,9 @@
 //   x = { <axis grading keys> }, y = {...}, z = {...}   per axis (cells, size, ratio, focus,
 //                                                        min_size, max_size, growth, through)
 //   part = "name"                            part name of the elements (default: the caller's)
+//   hole = { min = [...], max = [...] }      remove the elements whose centre lies inside this
+//                                            box (where an SPH body sits); its faces become the
+//                                            face and node set "hole" (geometry/mesh_tools.hpp)
 // Node sets and face sets "xmin", "xmax", "ymin", "ymax" (and "zmin", "zmax" in 3D): the
 // nodes on each face of the block and its boundary faces (outward, see mesh_tools.hpp);
 // node set "all".
@@ -36,7 +41,7 @@
 namespace bastion {
 
 struct AxisGrading {
-  enum class Kind { Uniform, Geometric, Focus };
+  enum class Kind { Uniform, Geometric, Focus, Explicit };
   Kind kind = Kind::Uniform;
   int cells = 0;         // uniform/geometric: element count (uniform: 0 = from size)
   double size = 0.0;     // uniform: target element size, m
@@ -45,6 +50,7 @@ struct AxisGrading {
   double min_size = 0.0, max_size = 0.0;  // focus: m
   double growth = 1.2;   // focus: largest neighbour size ratio (> 1)
   std::vector<double> through;  // coordinates that must be mesh lines (uniform and focus)
+  std::vector<double> coordinates;  // explicit: the mesh lines, m
 
   static AxisGrading uniform_cells(int n) { AxisGrading g; g.cells = n; return g; }
   static AxisGrading uniform_size(double h) { AxisGrading g; g.size = h; return g; }
@@ -66,6 +72,8 @@ struct BlockSpec {
   std::array<double, D> lo{}, hi{};
   std::array<AxisGrading, D> axes{};
   std::string part = "block";
+  bool has_hole = false;               // remove the elements with their centre in [hole_lo, hole_hi]
+  std::array<double, D> hole_lo{}, hole_hi{};
 };
 
 /// Mesh of the block from node coordinates per axis (each sorted, at least two).

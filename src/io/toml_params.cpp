@@ -45,6 +45,14 @@ Params::Value convert_value(const toml::node& n, const std::string& path, const 
       }
       return rows;
     }
+    if (a->front().is_string()) {  // an array of strings (face names, ...)
+      std::vector<std::string> names;
+      for (const auto& e : *a) {
+        if (auto str = e.as_string()) names.push_back(str->get());
+        else throw InputError(loc_of(e, file), path, "found a mixed array, expected an array of strings");
+      }
+      return names;
+    }
     std::vector<double> out;
     for (const auto& e : *a) {
       if (auto f = e.as_floating_point()) out.push_back(f->get());

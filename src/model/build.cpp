@@ -17,6 +17,7 @@
 #include "coupling/contacts.hpp"
 #include "coupling/ties.hpp"
 #include "fem/rigid_body.hpp"
+#include "model/buffers.hpp"
 #include "model/build_fe.hpp"
 
 namespace bastion {
@@ -75,7 +76,10 @@ ScenarioHeader read_header(const Params& root) {
 }
 
 template <int D>
-Model<D> build_model(const Params& root) {
+Model<D> build_model(const Params& scenario) {
+  // [[buffers]] become parts, ties and boundaries first (model/buffers.hpp).
+  const Params expanded = expand_buffers(scenario, D);
+  const Params& root = expanded;
   const ScenarioHeader hdr = read_header(root);
   if (hdr.dimension != D) root.table("run").fail("dimension", "internal: dimension mismatch");
   const Params& run = root.table("run");

@@ -14,6 +14,7 @@
 // Tolerance as issue 5 states it: T within 5 % of exact, |R - R_exact| < 0.05 (R in units of the
 // incident). Total momentum must be conserved to round-off.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,11 @@
 #include "support/harness.hpp"
 
 using namespace bastion;
+
+// One thread: a small model on 2 shared cores (results do not depend on the thread count,
+// tests/verification/threads_test.cpp).
+static const int kOneThread = (omp_set_num_threads(1), 0);
+
 
 namespace {
 constexpr double kZ1 = 1800.0 * 1000.0;  // soil, kg/m2/s
