@@ -28,7 +28,7 @@ void Gravity<D>::forces(Simulation<D>& sim, double time) {
     const size_t n = p.n_real;
 #pragma omp parallel for schedule(static)
     for (size_t i = 0; i < n; ++i)
-      if (!(p.pt.status[i] & kEroded)) p.a[i] += g_;
+      p.a[i] += g_;  // eroded particles too: they fly on under gravity (its work counts them)
   }
   for (auto& b : sim.other_bodies)
     if (auto* fe = dynamic_cast<FeBody<D>*>(b.get())) {

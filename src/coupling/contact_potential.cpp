@@ -87,8 +87,8 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
     }
     const double nexp = opt_.exponent;
     for (size_t i = 0; i < p.n_real; ++i) {
-      // Eroded particles are out of the calculation (the SPH kick skips them): a force on them
-      // would not move them, and its reaction on the node would break momentum.
+      // Eroded particles are out of the calculation: they fly on with their momentum (and body
+      // forces) and meet nothing, neither particles nor surfaces.
       if (p.body[i] != body_ || (p.pt.status[i] & kEroded)) continue;
       const double h = p.h0[i], rs = Kernel<D>::kSupport * h;
       std::array<long, D> c0, c1;

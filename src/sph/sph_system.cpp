@@ -74,9 +74,11 @@ void SphSystem<D>::initialize(double time) {
 template <int D>
 void SphSystem<D>::kick(double dt) {
   const size_t n = p.n_real;
+  // Every particle, eroded ones too: an eroded particle has no internal force and no heating
+  // (internal_forces leaves a = 0, de = 0), so it flies on with its velocity and body forces
+  // (gravity), and the momentum it carries stays in the total.
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
-    if (p.pt.status[i] & kEroded) continue;
     p.v[i] += dt * p.a[i];
     p.pt.e[i] += dt * p.de[i];
   }
@@ -104,6 +106,7 @@ void SphSystem<D>::rebuild_ghosts() {
     const size_t n_now = p.size();
     for (size_t k = 0; k < n_now; ++k) {
       const size_t src = k < p.n_real ? k : p.ghost_source[k];
+      if (p.pt.status[src] & kEroded) continue;  // out of the continuum: no mirror image
       const uint8_t chain = k < p.n_real ? 0 : p.ghost_flip[k];
       if (axis_mask(chain) & (1u << pl.axis)) continue;  // never mirror twice across one axis
       const double dist = (p.x[k][pl.axis] - pl.position) * pl.side;
@@ -211,14 +214,29 @@ void SphSystem<D>::rates(double dt) {
   // cost of this loop, not the arithmetic).
   struct Packed { Vec<D> x, v; double h, vol; };
   std::vector<Packed> pk(p.size());
+  // Who takes part in this step's pair sums (rates and forces alike): the points not eroded
+  // when the step's rates begin. A point that erodes in this step's material update still
+  // closes the step's forces (with zero stress), so its pairs' work matches the stress power of
+  // the rates, and leaves every sum from the next step on.
+  active_.resize(p.size());
 #pragma omp parallel for schedule(static)
-  for (size_t k = 0; k < p.size(); ++k) pk[k] = Packed{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
+  for (size_t k = 0; k < p.size(); ++k) {
+    pk[k] = Packed{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
+    const size_t src = k < n ? k : p.ghost_source[k];
+    active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
+  }
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
+    if (!active_[i]) {  // eroded: out of the continuum, no rates (density, energy, h frozen)
+      p.L[i] = Mat3{};
+      p.Binv[i] = Sym3::identity();
+      continue;
+    }
     double Ls[D][D] = {}, Bs[D][D] = {};  // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W
     const Vec<D> xi = p.x[i], vi = p.vp[i];
     const double hi = p.h[i];
     for (uint32_t j : nlist_.neighbors(i)) {
+      if (!active_[j]) continue;
       const Packed& q = pk[j];
       const Vec<D> dx = xi - q.x;
       const double r = norm(dx);
@@ -270,6 +288,7 @@ void SphSystem<D>::rates(double dt) {
     const double div = p.L[i].trace();
     p.drho[i] = -rho * div;
     if (dt > 0.0) p.pt.rho[i] = rho * std::exp(-dt * div);  // exponential: rho stays > 0
+    if (!active_[i]) { p.h_next[i] = p.h[i]; continue; }  // L = 0: rho stays, h stays
     const double ratio = std::pow(p.eta0[i] / eta(i), 1.0 / D);
     p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], opt_.h_max_ratio * p.h0[i]);
   }
@@ -371,6 +390,11 @@ void SphSystem<D>::internal_forces(double time) {
   const bool use_as = any_art_stress_;
   const double as_n = opt_.art_stress_n;
   const double inv_shape_dp = 1.0 / kernel_.shape(1.0 / opt_.h_factor);
+  if (active_.size() != p.size()) {  // rates() sets it; guard for a caller that did not run them
+    active_.resize(p.size());
+    for (size_t k = 0; k < p.size(); ++k)
+      active_[k] = (p.pt.status[k < n ? k : p.ghost_source[k]] & kEroded) ? 0 : 1;
+  }
   // Per point (ghosts included): A_k = S_k B_k^-1 with S = sigma (r sigma axisymmetric), so a
   // pair's stress force is m_j (A_i + A_j) grad W / (eta_i eta_j) (seed Eq. 6 form: A_k / eta_k^2).
   const bool sq = opt_.rho_squared_form;
@@ -406,7 +430,16 @@ void SphSystem<D>::internal_forces(double time) {
     const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = inv_eta[i];
     const MatD& Ai = A[i];
     const bool eroded_i = p.pt.status[i] & kEroded;
+    if (!active_[i]) {  // eroded before this step: no pair forces, no heating (body forces only)
+      p.a[i] = Vec<D>{};
+      p.de[i] = 0.0;
+      p.mu_max[i] = 0.0;
+      continue;
+    }
+    // Pairs with an eroded neighbour are skipped on both sides, so pair forces stay equal and
+    // opposite (momentum exact) and match the velocity gradient of the rates (energy exact).
     for (uint32_t j : nlist_.neighbors(i)) {
+      if (!active_[j]) continue;
       const Packed& q = pk[j];
       const Vec<D> dx = xi - q.x;
       const double r2 = norm2(dx);
@@ -467,9 +500,11 @@ void SphSystem<D>::internal_forces(double time) {
     // Stress power sigma : D / rho with the velocity gradient of the rates pass: the same D the
     // density and the deviator advanced with (de = p/rho^2 drho holds particle by particle) and
     // the same weights as the momentum sums above, so total energy is conserved.
+    // A point eroding in this step has zero stress and still takes its share of the pair forces
+    // and of the viscous heating (its partners feel the reactions).
     if (!eroded_i) de += stress_power(i);
-    p.a[i] = eroded_i ? Vec<D>{} : acc;
-    p.de[i] = eroded_i ? 0.0 : de;
+    p.a[i] = acc;
+    p.de[i] = de;
     p.mu_max[i] = mu_max;
   }
 }

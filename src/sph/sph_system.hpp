@@ -81,6 +81,7 @@ class SphSystem final : public Body<D> {
   std::vector<Sym3> art_stress_;  // R_i of Gray et al. 2001 (already divided by eta^2), per point
   std::vector<uint8_t> as_on_;     // per point: artificial stress non-zero
   std::vector<uint8_t> strength_;  // per material: has a strength model
+  std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
   bool any_art_stress_ = false;
   size_t rebuilds_since_sort_ = 0;
 };
