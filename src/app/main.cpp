@@ -1,4 +1,4 @@
-// The `bastion` command: run, check, material (see --help of each).
+// The `bastion` command: run, check, estimate, material (see --help of each).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -23,6 +23,11 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "read and check a scenario, run zero cycles, print mass and time step");
   check_cmd->add_option("scenario", check_file, "scenario file")->required()->check(CLI::ExistingFile);
 
+  std::string estimate_file;
+  auto* estimate_cmd = app.add_subcommand(
+      "estimate", "print the engineering formulas for a scenario (TM 5-855-1 ground shock, Forrestal penetration)");
+  estimate_cmd->add_option("scenario", estimate_file, "scenario file")->required()->check(CLI::ExistingFile);
+
   bastion::add_material_command(app);
 
   try {
@@ -36,6 +41,7 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return bastion::run_scenario(run);
   if (*check_cmd) return bastion::check_scenario(check_file);
+  if (*estimate_cmd) return bastion::estimate_scenario(estimate_file);
   for (const auto* sub : app.get_subcommands())
     if (sub->get_name() == "material") return 0;  // ran from its own callback
   fmt::print("{}", app.help());

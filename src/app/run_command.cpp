@@ -1,5 +1,7 @@
 #include "app/run_command.hpp"
 
+#include "analysis/estimates.hpp"
+
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -123,6 +125,20 @@ int check_dim(const Params& root, const std::string& path) {
   return 0;
 }
 
+template <int D>
+int estimate_dim(const Params& root, const std::string& path) {
+  Model<D> model = build_model<D>(root);
+  model.sim->initialize();
+  const auto lines = scenario_estimates<D>(root, model);
+  fmt::print("engineering estimates for {} (analysis/engineering_formulas.hpp)\n", path);
+  if (lines.empty()) fmt::print("  none: no [[charges]] and no ogive [[rigid_bodies]] in contact with an SPH target\n");
+  for (const auto& l : lines) {
+    if (std::isnan(l.value)) fmt::print("  {}: {}: {}\n", l.subject, l.formula, l.note);
+    else fmt::print("  {}: {} = {:.4g} {}{}\n", l.subject, l.formula, l.value, l.unit, l.note.empty() ? "" : "; " + l.note);
+  }
+  return 0;
+}
+
 template <template <int> class F>
 int dispatch(const Params& root, int dim, auto&&... args) {
   switch (dim) {
@@ -132,6 +148,7 @@ int dispatch(const Params& root, int dim, auto&&... args) {
   }
 }
 template <int D> struct RunF { static int go(const Params& r, const RunArgs& a) { return run_dim<D>(r, a); } };
+template <int D> struct EstimateF { static int go(const Params& r, const std::string& p) { return estimate_dim<D>(r, p); } };
 template <int D> struct CheckF { static int go(const Params& r, const std::string& p) { return check_dim<D>(r, p); } };
 
 }  // namespace
@@ -168,6 +185,11 @@ int run_scenario(const RunArgs& args_in) {
 int check_scenario(const std::string& scenario) {
   return guarded(scenario, "error: initial state is not valid: ",
                  [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario); });
+}
+
+int estimate_scenario(const std::string& scenario) {
+  return guarded(scenario, "error: initial state is not valid: ",
+                 [&](const Params& root, int dim) { return dispatch<EstimateF>(root, dim, scenario); });
 }
 
 }  // namespace bastion

@@ -1,5 +1,5 @@
 #pragma once
-// `bastion run` and `bastion check`.
+// `bastion run`, `bastion check` and `bastion estimate` (engineering formulas for the scenario).
 #include <string>
 
 namespace bastion {
@@ -14,5 +14,6 @@ struct RunArgs {
 /// Exit codes: 0 normal, 2 bad input (nothing written), 3 numerical failure, 1 other error.
 int run_scenario(const RunArgs& args);
 int check_scenario(const std::string& scenario);
+int estimate_scenario(const std::string& scenario);
 
 }  // namespace bastion

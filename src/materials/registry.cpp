@@ -81,14 +81,17 @@ const std::map<std::string, FailureBuilder>& failure_builders() {
   return m;
 }
 
+Params resolved_material_table(const Params& given) {
+  if (!given.has("preset")) return given;
+  const std::string preset = given.string("preset");
+  Params table = preset_params(preset, given.loc("preset"), given.path());
+  table.merge(given);
+  table.touch("preset");
+  return table;
+}
+
 std::shared_ptr<const Material> build_material(const std::string& name, const Params& given) {
-  Params table = given;
-  if (given.has("preset")) {
-    const std::string preset = given.string("preset");
-    table = preset_params(preset, given.loc("preset"), given.path());
-    table.merge(given);
-    table.touch("preset");
-  }
+  Params table = resolved_material_table(given);
   const double rho0 = table.positive("density");
   auto eos = build_part(eos_builders(), table.table("eos"), rho0);
   std::unique_ptr<Strength> strength;

@@ -79,6 +79,8 @@ const std::map<std::string, FailureBuilder>& failure_builders();
 
 /// Build a material named `name` from its table (merging a preset first when `preset` is set).
 /// Throws InputError naming the file, line and key for anything unknown or out of range.
+/// The material table with its `preset` merged in (scenario keys override the preset's).
+Params resolved_material_table(const Params& given);
 std::shared_ptr<const Material> build_material(const std::string& name, const Params& table);
 
 }  // namespace bastion

@@ -1,0 +1,134 @@
+#include "analysis/estimates.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "analysis/engineering_formulas.hpp"
+#include "core/params_vec.hpp"
+#include "fem/rigid_body.hpp"
+#include "materials/registry.hpp"
+
+namespace bastion {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The material table with its preset merged in (what build_material reads).
+Params resolved(const Params& root, const std::string& material) {
+  return resolved_material_table(root.table("materials").table(material));
+}
+}  // namespace
+
+template <int D>
+std::vector<EstimateLine> scenario_estimates(const Params& root, const Model<D>& model) {
+  std::vector<EstimateLine> out;
+  const auto& sim = *model.sim;
+  const bool planar = D == 2 && !sim.axisymmetric;
+  // Gauge positions: SPH gauges and FE gauges (their node or element centre at t = 0).
+  std::vector<std::pair<std::string, Vec<D>>> gauges;
+  for (const auto& g : model.gauges) gauges.push_back({g.name(), g.position()});
+  for (const auto& gp : root.tables("gauges"))
+    if (gp->has("part") && gp->has("node_near")) gauges.push_back({gp->string("name"), read_vec<D>(*gp, "node_near")});
+
+  for (const auto& cp : root.tables("charges")) {
+    const Params& c = *cp;
+    const std::string name = c.string("name", "charge");
+    const double mass = c.number("mass");
+    const Vec<D> centre = read_vec<D>(c, "center");
+    if (planar || D == 1) {
+      out.push_back({"charge " + name, "TM 5-855-1", kNaN, "m/s",
+                     "not applicable: a planar charge is per unit length (kg/m); use a 3D or axisymmetric model"});
+      continue;
+    }
+    // The soil around the charge: the nearest particle of another body.
+    const auto& p = sim.sph->p;
+    const auto& names = sim.sph->body_names();
+    size_t best = p.n_real;
+    double bd = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < p.n_real; ++i)
+      if (names[p.body[i]] != name && norm(p.x[i] - centre) < bd) { bd = norm(p.x[i] - centre); best = i; }
+    double rho_c = kNaN;
+    std::string soil = "no SPH body around the charge";
+    if (best < p.n_real) {
+      const Material& m = *sim.sph->materials()[p.material[best]];
+      PointState st;
+      st.rho = m.reference_density();
+      m.init(st);
+      rho_c = st.rho * st.c;
+      soil = fmt::format("{} (rho c = {:.4g} Pa s/m at {:.5g} kg/m3, c = {:.4g} m/s)", m.name(), rho_c, st.rho, st.c);
+    }
+    // Depth of burial: below the geostatic surface of that soil, along -g.
+    std::string depth = "";
+    if (root.has("gravity") && best < p.n_real)
+      for (const auto& bp : root.tables("bodies"))
+        if (bp->has("geostatic") && bp->string("name") == names[p.body[best]]) {
+          Vec<D> up = read_vec<D>(root.table("gravity"), "acceleration");
+          up = up * (-1.0 / norm(up));
+          const double d = bp->table("geostatic").number("surface") - dot(centre, up);
+          depth = fmt::format(", {:.4g} m below the ground surface (scaled depth {:.3g} m/kg^(1/3))", d, d / std::cbrt(mass));
+        }
+    out.push_back({"charge " + name, "TNT mass", mass, "kg", "in " + soil + depth});
+    for (const auto& [gname, gx] : gauges) {
+      const double R = norm(gx - centre);
+      if (!(R > 0.0)) continue;
+      for (double n : {2.5, 2.75, 3.0}) {
+        const double v = tm5855_peak_velocity(R, mass, 1.0, n);
+        out.push_back({fmt::format("charge {} at gauge {} (R = {:.4g} m)", name, gname, R),
+                       fmt::format("TM 5-855-1 peak particle velocity, f = 1, n = {}", n), v, "m/s",
+                       std::isnan(rho_c) ? "" : fmt::format("peak stress rho c V0 = {:.4g} Pa", rho_c * v)});
+      }
+    }
+  }
+
+  for (const auto& rp : root.tables("rigid_bodies")) {
+    const Params& r = *rp;
+    if (!r.has("mesh") || r.table("mesh").string("type") != "ogive") continue;
+    const Params& mesh = r.table("mesh");
+    const std::string name = r.string("name");
+    if (planar) {
+      out.push_back({"projectile " + name, "Forrestal et al. 1994", kNaN, "m",
+                     "not applicable: a planar projectile is per unit length; use a 3D or axisymmetric model"});
+      continue;
+    }
+    ForrestalInput in;
+    in.diameter = mesh.number("diameter");
+    in.crh = mesh.number("crh");
+    const double share = mesh.boolean("quarter", false) ? 4.0 : (mesh.boolean("half", false) ? 2.0 : 1.0);
+    for (const auto& b : sim.other_bodies)
+      if (const auto* rb = dynamic_cast<const RigidBody<D>*>(b.get()); rb && rb->name() == name)
+        in.mass = rb->mass() * share;
+    in.velocity = r.has("velocity") ? norm(read_vec<D>(r, "velocity")) : 0.0;
+    std::string target;
+    for (const auto& kp : root.tables("contacts"))
+      if (kp->string("body") == name)
+        for (const auto& bp : root.tables("bodies"))
+          if (bp->string("name") == kp->string("sph_body")) target = bp->string("material");
+    if (target.empty()) {
+      out.push_back({"projectile " + name, "Forrestal et al. 1994", kNaN, "m", "no [[contacts]] with an SPH target"});
+      continue;
+    }
+    const Params mt = resolved(root, target);
+    if (!mt.has("strength") || mt.table("strength").string("type") != "rht") {
+      out.push_back({"projectile " + name, "Forrestal et al. 1994", kNaN, "m",
+                     "target material " + target + " gives no fc (the formula is for concrete: an RHT strength)"});
+      continue;
+    }
+    in.fc = mt.table("strength").number("fc");
+    in.density = mt.number("density");
+    const ForrestalResult f = forrestal_penetration(in);
+    out.push_back({"projectile " + name, "Forrestal et al. 1994 penetration depth, S = 82.6 fc^-0.544", f.depth, "m",
+                   fmt::format("m = {:.4g} kg, d = {:.4g} m, CRH {:.3g}, Vs = {:.4g} m/s into {} (fc = {:.4g} MPa, "
+                               "rho = {:.5g} kg/m3): N* = {:.4f}, S = {:.3f}, {}",
+                               in.mass, in.diameter, in.crh, in.velocity, target, in.fc * 1e-6, in.density, f.n_star,
+                               f.s, f.in_crater ? "stops within the crater region (4a)" : fmt::format("V1 = {:.4g} m/s", f.v1))});
+  }
+  return out;
+}
+
+template std::vector<EstimateLine> scenario_estimates<1>(const Params&, const Model<1>&);
+template std::vector<EstimateLine> scenario_estimates<2>(const Params&, const Model<2>&);
+template std::vector<EstimateLine> scenario_estimates<3>(const Params&, const Model<3>&);
+
+}  // namespace bastion
