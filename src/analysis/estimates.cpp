@@ -32,9 +32,10 @@ std::vector<EstimateLine> scenario_estimates(const Params& root, const Model<D>&
   for (const auto& gp : root.tables("gauges"))
     if (gp->has("part") && gp->has("node_near")) gauges.push_back({gp->string("name"), read_vec<D>(*gp, "node_near")});
 
-  for (const auto& cp : root.tables("charges")) {
-    const Params& c = *cp;
-    const std::string name = c.string("name", "charge");
+  const auto charges = root.tables("charges");
+  for (size_t k = 0; k < charges.size(); ++k) {
+    const Params& c = *charges[k];
+    const std::string name = c.string("name", fmt::format("charge{}", k + 1));  // explosive/charge.hpp's default
     const double mass = c.number("mass");
     const Vec<D> centre = read_vec<D>(c, "center");
     if (planar || D == 1) {

@@ -40,6 +40,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   RunOutput<D> out(args.out_dir, model, listing);
+  out.set_estimates(scenario_estimates<D>(root, model));
   try {
     sim.initialize();
     out.write_history();

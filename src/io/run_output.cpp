@@ -228,6 +228,13 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
     gauges[model_.gauges[g].name()] = peaks;
   }
   j["gauges"] = gauges;
+  nlohmann::json est = nlohmann::json::array();  // bastion estimate's lines (analysis/estimates.hpp)
+  for (const auto& l : estimates_) {
+    nlohmann::json e = {{"subject", l.subject}, {"formula", l.formula}, {"unit", l.unit}, {"note", l.note}};
+    e["value"] = std::isnan(l.value) ? nlohmann::json(nullptr) : nlohmann::json(l.value);
+    est.push_back(e);
+  }
+  j["estimates"] = est;
   nlohmann::json bodies = nlohmann::json::array();
   for (const auto& b : model_.bodies)
     bodies.push_back({{"name", b.name}, {"material", b.material}, {"particles", b.particles}, {"mass", b.mass}});

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/estimates.hpp"
 #include "io/csv_writer.hpp"
 #include "io/pvd.hpp"
 #include "model/build.hpp"
@@ -40,6 +41,8 @@ class RunOutput {
   void write_rigid_bodies(int frame);
   /// glstat and gauge rows at the current time; gauge peaks are tracked here.
   void write_history();
+  /// Engineering estimates to list in summary.json beside the run's own results.
+  void set_estimates(std::vector<EstimateLine> lines) { estimates_ = std::move(lines); }
   /// summary.json; status "normal" or the error text.
   void write_summary(bool normal, const std::string& message, double wall_s);
   const std::string& dir() const { return dir_; }
@@ -55,6 +58,7 @@ class RunOutput {
   std::unique_ptr<io::CsvWriter> matsum_;  // per FE part energies and momentum (fem/fe_output.hpp)
   std::vector<std::vector<double>> gauge_peak_;  // largest |value| per gauge and quantity
   std::vector<std::vector<double>> gauge_peak_time_;
+  std::vector<EstimateLine> estimates_;
   int frames_ = 0;
 };
 

@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Every scenario in examples/ passes `bastion check` (reads, builds, zero cycles, stable dt).
+# Every scenario in examples/ passes `bastion check` (reads, builds, zero cycles, stable dt)
+# and `bastion estimate` (engineering formulas for it).
 # The examples' physics is tested at coarse resolution by tests/verification/.
 set -u
 bin=$1; src=$2
 fail=0; n=0
 for f in "$src"/examples/*.toml; do
   n=$((n+1))
-  if out=$("$bin" check "$f" 2>&1); then
+  if out=$("$bin" check "$f" 2>&1) && est=$("$bin" estimate "$f" 2>&1); then
     echo "ok   $(basename "$f"): $(echo "$out" | grep 'initial stable time step' | head -1)"
   else
-    echo "FAIL $(basename "$f"): $out"; fail=$((fail+1))
+    echo "FAIL $(basename "$f"): $out ${est:-}"; fail=$((fail+1))
   fi
 done
+# The buried charge: TM 5-855-1 at its FE gauge 1.0 m away, n = 3 (analysis_formulas_test).
+if ! "$bin" estimate "$src/examples/charge-in-soil.toml" | grep -q "fe_side_1.0m (R = 1 m): TM 5-855-1 peak particle velocity, f = 1, n = 3 = 3.044 m/s"; then
+  echo "FAIL estimate of charge-in-soil.toml"; fail=$((fail+1))
+fi
 echo "$((n-fail)) passed, $fail failed"
 [ $fail -eq 0 ]
