@@ -17,12 +17,15 @@ struct SphOptions {
   double skin = 0.15;         // Verlet skin of the neighbour list (fraction of the support)
   double h_min_ratio = 0.1;   // h is kept within [h_min_ratio, h_max_ratio] * h0
   double h_max_ratio = 20.0;
-  int sort_interval = 8;
+  int sort_interval = 8;      // Morton re-sort every this many neighbour rebuilds
   /// Momentum as seed 001 Eq. 6 (sigma_i/rho_i^2 + sigma_j/rho_j^2) instead of the default
   /// (sigma_i + sigma_j)/(rho_i rho_j), which handles density jumps and conserves energy exactly.
   bool rho_squared_form = false;
   /// Kernel-gradient correction of the velocity gradient (Randles & Libersky 1996).
-  bool gradient_correction = true;      // Morton re-sort every this many neighbour rebuilds
+  bool gradient_correction = true;
+  /// Smallest eigenvalue allowed for the symmetric part of the correction matrix B (B = I with
+  /// full support); below it B is shifted, so |B^-1| <= 1 / correction_floor.
+  double correction_floor = 0.1;
 };
 
 /// A mirror plane x[axis] = position; the material lies on the side `side` (+1: x > position).

@@ -261,7 +261,23 @@ void SphSystem<D>::rates(double dt) {
     // over particle volume through shocks, rarefactions and at free surfaces. The momentum
     // equation uses the same corrected gradients, which keeps momentum and energy exact.
     Sym3 Binv = Sym3::identity();
-    if (opt_.gradient_correction && std::abs(B.determinant()) > 1e-3) {
+    if (opt_.gradient_correction) {
+      // Conditioning floor: B ~ I with full support, its smallest symmetric eigenvalue is 0.5 at
+      // a flat free surface and 0.27 at a square corner (2D lattice), but a particle left with a
+      // few, nearly collinear neighbours (erosion, spall) gives B^-1 of several hundred and
+      // accelerations of 1e9 m/s2. Below the floor, B is shifted by (floor - lambda_min) I, which
+      // bounds |B^-1| by 1 / floor and leaves well-supported particles untouched.
+      const double floor = opt_.correction_floor;
+      double lmin;
+      const Eigen::Matrix<double, D, D> Bsym = 0.5 * (B + B.transpose());
+      if constexpr (D == 1) {
+        lmin = Bsym(0, 0);
+      } else {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es;
+        es.computeDirect(Bsym, Eigen::EigenvaluesOnly);
+        lmin = es.eigenvalues()(0);
+      }
+      if (lmin < floor) B += (floor - lmin) * Eigen::Matrix<double, D, D>::Identity();
       const Eigen::Matrix<double, D, D> Bi = B.inverse();
       Mat3 Lc;
       for (int a = 0; a < D; ++a)

@@ -22,7 +22,7 @@ using namespace bastion;
 
 namespace {
 
-std::string scenario(bool plane_and_gravity) {
+std::string scenario(bool plane_and_gravity, double strain) {
   std::string s = R"(
 [run]
 dimension = 2
@@ -35,7 +35,7 @@ viscosity_quadratic = 1.0
 density = 2700.0
 eos = { type = "linear", bulk_modulus = 7.0e10 }
 strength = { type = "von_mises", shear_modulus = 2.6e10, yield_stress = 3.0e8 }
-erosion = { effective_strain = 0.5 }
+erosion = { effective_strain = STRAIN }
 [[bodies]]
 name = "target"
 material = "aluminium"
@@ -48,6 +48,7 @@ spacing = 0.0025
 shape = { type = "box", min = [0.005, 0.0025], max = [0.02, 0.0175] }
 velocity = [300.0, -1000.0]
 )";
+  s.replace(s.find("STRAIN"), 6, std::to_string(strain));
   if (plane_and_gravity)
     s += R"(
 [[boundaries]]
@@ -65,8 +66,8 @@ struct Result {
   double worst_dp = 0.0, worst_de = 0.0, worst_dv = 0.0, worst_dh = 0.0, eroded_energy = 0.0;
 };
 
-Result run(bool plane_and_gravity) {
-  Params root = parse_toml_params(scenario(plane_and_gravity), "sph-erosion.toml");
+Result run(bool plane_and_gravity, double strain = 0.5) {
+  Params root = parse_toml_params(scenario(plane_and_gravity, strain), "sph-erosion.toml");
   Model<2> model = build_model<2>(root);
   auto& sim = *model.sim;
   sim.initialize();
@@ -129,6 +130,16 @@ TEST(SphErosion, ObliqueImpactErodesAndConservesMomentumAndEnergy) {
 
 TEST(SphErosion, SymmetryPlaneAndGravityWithErosion) {
   const Result r = run(true);
+  EXPECT_GE(r.eroded, 5u);
+  EXPECT_LT(r.worst_dp, 1e-12);
+  EXPECT_LT(r.worst_de, 2e-3);
+}
+
+TEST(SphErosion, ThinnedNeighbourhoodsStayBounded) {
+  // Erosion at 0.3 leaves particles with a few, nearly collinear neighbours: without the floor
+  // on the correction matrix (sph/sph_options.hpp, correction_floor) one of them reached
+  // |B^-1| of 280 and 4e9 m/s2, and the energy error jumped 0.7 % in two steps.
+  const Result r = run(true, 0.3);
   EXPECT_GE(r.eroded, 5u);
   EXPECT_LT(r.worst_dp, 1e-12);
   EXPECT_LT(r.worst_de, 2e-3);
