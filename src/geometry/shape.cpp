@@ -116,12 +116,19 @@ std::unique_ptr<Shape<D>> make_shape(const Params& t) {
 }
 
 template <int D>
-std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx) {
+std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx, const std::array<double, D>* align,
+                                 const std::array<bool, D>* aligned) {
   Vec<D> lo, hi;
   shape.bounds(lo, hi);
   std::array<long, D> n{};
   size_t total = 1;
   for (int k = 0; k < D; ++k) {
+    if (align && aligned && (*aligned)[k]) {
+      // Grow the bounds outward to whole cells from the alignment coordinate.
+      const double a = (*align)[k];
+      lo[k] = a + std::floor((lo[k] - a) / dx + 1e-9) * dx;
+      hi[k] = a + std::ceil((hi[k] - a) / dx - 1e-9) * dx;
+    }
     n[k] = std::max(1L, static_cast<long>(std::floor((hi[k] - lo[k]) / dx + 1e-9)));
     total *= static_cast<size_t>(n[k]);
   }
@@ -145,8 +152,8 @@ std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx) {
 template std::unique_ptr<Shape<1>> make_shape<1>(const Params&);
 template std::unique_ptr<Shape<2>> make_shape<2>(const Params&);
 template std::unique_ptr<Shape<3>> make_shape<3>(const Params&);
-template std::vector<Vec<1>> fill_lattice<1>(const Shape<1>&, double);
-template std::vector<Vec<2>> fill_lattice<2>(const Shape<2>&, double);
-template std::vector<Vec<3>> fill_lattice<3>(const Shape<3>&, double);
+template std::vector<Vec<1>> fill_lattice<1>(const Shape<1>&, double, const std::array<double, 1>*, const std::array<bool, 1>*);
+template std::vector<Vec<2>> fill_lattice<2>(const Shape<2>&, double, const std::array<double, 2>*, const std::array<bool, 2>*);
+template std::vector<Vec<3>> fill_lattice<3>(const Shape<3>&, double, const std::array<double, 3>*, const std::array<bool, 3>*);
 
 }  // namespace bastion

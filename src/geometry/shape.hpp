@@ -2,6 +2,7 @@
 // Shapes that bodies are cut from: box, cylinder, sphere, and subtraction (base minus others).
 // In 2D a "cylinder" is a rectangle along its axis (the meridian section of a cylinder in
 // axisymmetric runs) and a "sphere" is a disc; in 1D every shape is an interval.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,9 +30,12 @@ class Shape {
 template <int D>
 std::unique_ptr<Shape<D>> make_shape(const Params& t);
 
-/// Points of a regular lattice with spacing dx (cell centres, aligned to the shape's bounds)
-/// that fall inside the shape.
+/// Points of a regular lattice with spacing dx (cell centres) that fall inside the shape. The
+/// lattice is centred in the shape's bounds, except along the axes where `align` holds a
+/// coordinate: there a cell face lies on it (a mirror plane then sits half a spacing from the
+/// nearest row, as its ghosts need).
 template <int D>
-std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx);
+std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx, const std::array<double, D>* align = nullptr,
+                                 const std::array<bool, D>* aligned = nullptr);
 
 }  // namespace bastion

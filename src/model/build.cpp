@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -121,6 +122,16 @@ Model<D> build_model(const Params& scenario) {
   if (body_tables.empty() && !model.fe && n_rigid == 0)
     root.fail("bodies", "missing; expected at least one [[bodies]] (SPH), [[parts]] (FE) or [[rigid_bodies]] table");
   const SphOptions sopt = read_sph(root.has("sph") ? &root.table("sph") : nullptr, hdr.axisymmetric, sim.run.cfl);
+  // Lattices are aligned to the mirror planes (symmetry, walls, the axis): a cell face on each
+  // plane, so the nearest row sits half a spacing from it, as its ghosts need.
+  std::array<double, D> align{};
+  std::array<bool, D> aligned{};
+  for (const auto& btp : root.tables("boundaries"))
+    if (!is_fe_boundary(*btp) && btp->has("axis") && btp->has("position")) {
+      const int k = read_axis(*btp, "axis", D);
+      if (!aligned[k]) { align[k] = btp->number("position"); aligned[k] = true; }
+    }
+  if (hdr.axisymmetric) { align[0] = 0.0; aligned[0] = true; }
   std::vector<std::string> body_names;
   struct Pending { std::vector<Vec<D>> x; double dx, rho, e; Vec<D> v; size_t mat; };
   std::vector<Pending> pending;
@@ -140,7 +151,7 @@ Model<D> build_model(const Params& scenario) {
     const double dx = b.positive("spacing");
     auto shape = make_shape<D>(b.table("shape"));
     Pending pb;
-    pb.x = fill_lattice<D>(*shape, dx);
+    pb.x = fill_lattice<D>(*shape, dx, &align, &aligned);
     if (hdr.axisymmetric) {
       for (const auto& x : pb.x)
         if (x[0] <= 0.0) b.fail("shape", "an axisymmetric body must lie at x = r > 0");
