@@ -154,6 +154,35 @@ std::vector<std::pair<std::string, size_t>> orient_face_sets(Mesh<D>& mesh) {
 }
 
 template <int D>
+void drop_unused_nodes(Mesh<D>& mesh) {
+  std::vector<int> remap(mesh.nodes.size(), -1);
+  for (const auto& blk : mesh.blocks)
+    for (int nd : blk.connectivity) remap[nd] = 0;
+  std::vector<Vec<D>> nodes;
+  for (size_t i = 0; i < remap.size(); ++i)
+    if (remap[i] == 0) { remap[i] = static_cast<int>(nodes.size()); nodes.push_back(mesh.nodes[i]); }
+  mesh.nodes = std::move(nodes);
+  for (auto& blk : mesh.blocks)
+    for (int& nd : blk.connectivity) nd = remap[nd];
+  for (auto& [name, ns] : mesh.node_sets) {
+    std::vector<int> kept;
+    for (int nd : ns)
+      if (remap[nd] >= 0) kept.push_back(remap[nd]);
+    ns = std::move(kept);
+  }
+  for (auto& [name, fs] : mesh.face_sets) {
+    std::vector<std::vector<int>> kept;
+    for (const auto& f : fs) {
+      std::vector<int> g;
+      for (int nd : f)
+        if (remap[nd] >= 0) g.push_back(remap[nd]);
+      if (g.size() == f.size()) kept.push_back(std::move(g));
+    }
+    fs = std::move(kept);
+  }
+}
+
+template <int D>
 size_t remove_elements(Mesh<D>& mesh, const std::function<bool(const Vec<D>&)>& remove, const std::string& cut_set) {
   if constexpr (D == 1) {
     return 0;
@@ -216,25 +245,7 @@ size_t remove_elements(Mesh<D>& mesh, const std::function<bool(const Vec<D>&)>& 
     std::sort(cut_nodes.begin(), cut_nodes.end());
     cut_nodes.erase(std::unique(cut_nodes.begin(), cut_nodes.end()), cut_nodes.end());
     mesh.node_sets[cut_set] = cut_nodes;
-    // Drop unused nodes, renumber.
-    std::vector<int> remap(mesh.nodes.size(), -1);
-    for (const auto& blk : mesh.blocks)
-      for (int nd : blk.connectivity) remap[nd] = 0;
-    std::vector<Vec<D>> nodes;
-    for (size_t i = 0; i < remap.size(); ++i)
-      if (remap[i] == 0) { remap[i] = static_cast<int>(nodes.size()); nodes.push_back(mesh.nodes[i]); }
-    mesh.nodes = std::move(nodes);
-    for (auto& blk : mesh.blocks)
-      for (int& nd : blk.connectivity) nd = remap[nd];
-    for (auto& [name, ns] : mesh.node_sets) {
-      std::vector<int> kept;
-      for (int nd : ns)
-        if (remap[nd] >= 0) kept.push_back(remap[nd]);
-      ns = std::move(kept);
-    }
-    for (auto& [name, fs] : mesh.face_sets)
-      for (auto& f : fs)
-        for (int& nd : f) nd = remap[nd];
+    drop_unused_nodes<D>(mesh);
     orient_face_sets(mesh);
     return removed;
   }
@@ -254,6 +265,7 @@ size_t count_elements(const Mesh<D>& mesh, ElementType type) {
   template Vec<D> face_area_normal<D>(const std::vector<Vec<D>>&, const std::vector<int>&);       \
   template std::vector<std::pair<std::string, size_t>> orient_face_sets<D>(Mesh<D>&);            \
   template size_t count_elements<D>(const Mesh<D>&, ElementType);                               \
+  template void drop_unused_nodes<D>(Mesh<D>&);                                                 \
   template size_t remove_elements<D>(Mesh<D>&, const std::function<bool(const Vec<D>&)>&, const std::string&);
 BASTION_MESH_TOOLS(1)
 BASTION_MESH_TOOLS(2)

@@ -37,6 +37,11 @@ Vec<D> face_area_normal(const std::vector<Vec<D>>& x, const std::vector<int>& fa
 template <int D>
 std::vector<std::pair<std::string, size_t>> orient_face_sets(Mesh<D>& mesh);
 
+/// Drop the nodes no element uses and renumber the blocks and sets (set entries and faces that
+/// lose a node are dropped).
+template <int D>
+void drop_unused_nodes(Mesh<D>& mesh);
+
 /// Remove the solid elements (quads 2D, hexes 3D) for which remove(centroid) is true, e.g. the
 /// region an SPH body fills inside an FE buffer. Faces of the kept elements that the removed
 /// ones shared become face set `cut_set` (outward from the kept elements, so into the hole;

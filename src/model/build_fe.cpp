@@ -1,5 +1,7 @@
 #include "model/build_fe.hpp"
 
+#include "geometry/mesh_tools.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -274,32 +276,7 @@ FeBody<D>* build_fe(const Params& root, Simulation<D>& sim,
     }
 
     // Drop nodes no element uses (a Gmsh file's other groups); remap the sets.
-    std::vector<int> used(mesh.nodes.size(), 0);
-    for (const auto& b : mesh.blocks)
-      for (int n : b.connectivity) used[n] = 1;
-    std::vector<int> remap(mesh.nodes.size(), -1);
-    std::vector<Vec<D>> kept;
-    for (size_t i = 0; i < mesh.nodes.size(); ++i)
-      if (used[i]) { remap[i] = static_cast<int>(kept.size()); kept.push_back(mesh.nodes[i]); }
-    mesh.nodes = std::move(kept);
-    for (auto& b : mesh.blocks)
-      for (int& n : b.connectivity) n = remap[n];
-    for (auto& [k, v] : mesh.node_sets) {
-      std::vector<int> ids;
-      for (int n : v)
-        if (remap[n] >= 0) ids.push_back(remap[n]);
-      v = std::move(ids);
-    }
-    for (auto& [k, v] : mesh.face_sets) {
-      std::vector<std::vector<int>> faces;
-      for (const auto& f : v) {
-        std::vector<int> g;
-        for (int n : f)
-          if (remap[n] >= 0) g.push_back(remap[n]);
-        if (g.size() == f.size()) faces.push_back(std::move(g));
-      }
-      v = std::move(faces);
-    }
+    drop_unused_nodes<D>(mesh);
 
     // Part options.
     std::vector<FePart> parts;

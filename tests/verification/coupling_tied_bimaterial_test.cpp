@@ -22,6 +22,7 @@
 
 #include "coupling/tied_interface.hpp"
 #include "support/harness.hpp"
+#include "support/soil_column.hpp"
 
 using namespace bastion;
 
@@ -106,39 +107,6 @@ struct FeProbe {
   }
 };
 
-// The same soil column all in SPH, to x = 1 m (its far-end echo comes back after the run).
-const char* kReference = R"(
-[run]
-dimension = 2
-end_time = 9.0e-4
-cfl = 0.3
-[sph]
-viscosity_linear = 0.2
-viscosity_quadratic = 0.4
-[materials.soil]
-density = 1800.0
-eos = { type = "linear", bulk_modulus = 1.0e9 }
-strength = { type = "elastic", shear_modulus = 6.0e8 }
-[[bodies]]
-name = "striker"
-material = "soil"
-spacing = 0.005
-velocity = [1.0, 0.0]
-shape = { type = "box", min = [0.0, 0.0], max = [0.05, 0.02] }
-[[bodies]]
-name = "soil_sph"
-material = "soil"
-spacing = 0.005
-shape = { type = "box", min = [0.05, 0.0], max = [1.0, 0.02] }
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.0
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.02
-)";
 }  // namespace
 
 TEST(TiedWaveBimaterial, ReflectsAndTransmitsByImpedanceAndConservesMomentum) {
@@ -180,7 +148,7 @@ TEST(TiedWaveBimaterial, ReflectsAndTransmitsByImpedanceAndConservesMomentum) {
     worst_dp = std::max(worst_dp, std::abs(sim.momentum()[0] - p0[0]));
   }
 
-  Params ref_root = parse_toml_params(kReference, "reference.toml");
+  Params ref_root = parse_toml_params(test::kAllSphSoilColumn, "reference.toml");
   Model<2> ref = build_model<2>(ref_root);
   ref.sim->initialize();
   std::vector<SphProbe> rp;

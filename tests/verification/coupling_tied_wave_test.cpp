@@ -13,6 +13,7 @@
 
 #include "coupling/tied_interface.hpp"
 #include "support/harness.hpp"
+#include "support/soil_column.hpp"
 
 using namespace bastion;
 
@@ -55,40 +56,6 @@ struct SphProbe {
   }
 };
 
-std::string reference_all_sph() {
-  return R"(
-[run]
-dimension = 2
-end_time = 9.0e-4
-cfl = 0.3
-[sph]
-viscosity_linear = 0.2
-viscosity_quadratic = 0.4
-[materials.soil]
-density = 1800.0
-eos = { type = "linear", bulk_modulus = 1.0e9 }
-strength = { type = "elastic", shear_modulus = 6.0e8 }
-[[bodies]]
-name = "striker"
-material = "soil"
-spacing = 0.005
-velocity = [1.0, 0.0]
-shape = { type = "box", min = [0.0, 0.0], max = [0.05, 0.02] }
-[[bodies]]
-name = "soil_sph"
-material = "soil"
-spacing = 0.005
-shape = { type = "box", min = [0.05, 0.0], max = [1.0, 0.02] }
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.0
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.02
-)";
-}
 }  // namespace
 
 TEST(TiedWave, TransmitsWithoutReflectionAndConservesMomentum) {
@@ -151,7 +118,7 @@ TEST(TiedWave, TransmitsWithoutReflectionAndConservesMomentum) {
   }
 
   // Reference: the same column all in SPH.
-  Params ref_root = parse_toml_params(reference_all_sph(), "reference.toml");
+  Params ref_root = parse_toml_params(test::kAllSphSoilColumn, "reference.toml");
   Model<2> ref = build_model<2>(ref_root);
   ref.sim->initialize();
   SphProbe ref_probe(*ref.sim->sph, x_sph, dx), ref_probe_fe(*ref.sim->sph, x_fe + 0.5 * dx, dx),
