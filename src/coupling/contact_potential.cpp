@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "solver/simulation.hpp"
 
@@ -43,6 +44,28 @@ void ContactPotential<D>::setup(Simulation<D>& sim) {
     K_ = opt_.stiffness > 0.0 ? opt_.stiffness : opt_.stiffness_factor * (src2 / n) / (opt_.exponent * V0_);
     if (!(K_ > 0.0)) throw InputError(opt_.where, "stiffness", "the default contact stiffness is 0 (SPH body with zero sound speed): give stiffness = K");
     cell_ = Kernel<D>::kSupport * h0max_;
+    // Node smoothing lengths for smoothing = "average": h_factor times the nearest-node
+    // distance (brute force once at set-up over a sort along x, O(N log N) in practice).
+    hn_.assign(ids_.size(), h0max_);
+    if (opt_.average_smoothing && ids_.size() > 1) {
+      const auto& X = nodes_->x;
+      std::vector<size_t> order(ids_.size());
+      for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return X[ids_[a]][0] < X[ids_[b]][0]; });
+      std::vector<double> best(ids_.size(), std::numeric_limits<double>::infinity());
+      for (size_t u = 0; u < order.size(); ++u)
+        for (size_t w = u + 1; w < order.size(); ++w) {
+          const Vec<D>& a = X[ids_[order[u]]];
+          const Vec<D>& b = X[ids_[order[w]]];
+          if (b[0] - a[0] >= std::max(best[order[u]], 0.0) && b[0] - a[0] >= h0max_) break;
+          const double d = norm(a - b);
+          if (d <= 0.0) continue;
+          best[order[u]] = std::min(best[order[u]], d);
+          best[order[w]] = std::min(best[order[w]], d);
+        }
+      for (size_t k = 0; k < ids_.size(); ++k)
+        hn_[k] = std::isfinite(best[k]) ? std::min(h0max_, h_factor_ * best[k]) : h0max_;
+    }
   }
 }
 
@@ -90,7 +113,7 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
       // Eroded particles are out of the calculation: they fly on with their momentum (and body
       // forces) and meet nothing, neither particles nor surfaces.
       if (p.body[i] != body_ || (p.pt.status[i] & kEroded)) continue;
-      const double h = p.h0[i], rs = Kernel<D>::kSupport * h;
+      const double hp = p.h0[i], rs = Kernel<D>::kSupport * hp;  // search reach (the largest pair h)
       std::array<long, D> c0, c1;
       bool out = false;
       for (int a = 0; a < D; ++a) {
@@ -103,7 +126,6 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
       }
       if (out) continue;
       const double Vi = p.m[i] / rho0_;
-      const double W0 = kern.value(h / h_factor_, h);
       const double pref = Vi * V0_ * K_;
       Vec<D> Fi{};
       std::array<long, D> c = c0;
@@ -112,7 +134,9 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
           const int j = ids_[s];
           const Vec<D> xij = p.x[i] - X[j];
           const double r = norm(xij);
-          if (r >= rs) continue;
+          const double h = opt_.average_smoothing ? 0.5 * (hp + hn_[s]) : hp;
+          if (r >= Kernel<D>::kSupport * h) continue;
+          const double W0 = kern.value(h / h_factor_, h);
           const double g = kern.value(r, h) / W0;
           const double gn1 = std::pow(g, nexp - 1.0);
           potential_ += pref * gn1 * g;

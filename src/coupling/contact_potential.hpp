@@ -29,6 +29,11 @@
 //   stiffness = 1.0e15        optional, K in Pa/m^D (default: k rho0 c0^2 / (n V0))
 //   stiffness_factor = 1.0    optional, k of the default
 //   exponent = 4              optional, n >= 2
+//   smoothing = "particle"     optional: W(r, h) with h = h0_i, the particle's ["particle"], or
+//                              "average": h = (h0_i + h_j) / 2 with h_j = h_factor times node j's
+//                              nearest-node distance, the node as a "background particle" of
+//                              its own smoothing length (seed Eq. 14: "the average value of the
+//                              smoothing length"); the reach and the stand-off shrink with h
 // Planar 2D and 3D only (not axisymmetric, not 1D).
 #include <string>
 #include <vector>
@@ -48,6 +53,7 @@ class ContactPotential final : public Interaction<D> {
     double stiffness = -1.0;        // K, Pa/m^D; < 0: default
     double stiffness_factor = 1.0;  // k
     double exponent = 4.0;          // n
+    bool average_smoothing = false; // smoothing = "average"
     SourceLoc where;
   };
   /// nodes: the node store of the Lagrange body; node_ids: the nodes of it that take part;
@@ -72,6 +78,7 @@ class ContactPotential final : public Interaction<D> {
   double potential_ = 0.0;
   size_t pairs_ = 0;
   std::vector<double> kp_, kn_;       // summed pair stiffness per particle / per node (N/m per m planar)
+  std::vector<double> hn_;            // per node of ids_: its smoothing length (average smoothing), m
   std::vector<int> head_, next_;      // cell grid
 };
 
