@@ -46,9 +46,13 @@ double signed_distance(const OgiveSpec& g, double s, double t) {
 
 }  // namespace
 
-TEST(ContactOgive, RigidOgiveAt600MetresPerSecondNoPenetrationMomentumEnergy) {
+namespace {
+/// The 2D case; smoothing: the contact's `smoothing` key. Returns the closest approach in
+/// particle spacings.
+double run_2d(const std::string& smoothing) {
   const auto wall0 = std::chrono::steady_clock::now();
   Params root = test::load_example("ogive-impact.toml");
+  root.tables("contacts")[0]->set("smoothing", smoothing, SourceLoc{"test override"});
   const OgiveSpec g = ogive_spec_from_params<2>(root.tables("rigid_bodies")[0]->table("mesh"), "ogive");
   Model<2> model = build_model<2>(root);
   auto& sim = *model.sim;
@@ -56,11 +60,11 @@ TEST(ContactOgive, RigidOgiveAt600MetresPerSecondNoPenetrationMomentumEnergy) {
   const ContactPotential<2>* con = nullptr;
   for (const auto& i : sim.interactions)
     if (auto* c = dynamic_cast<const ContactPotential<2>*>(i.get())) con = c;
-  ASSERT_NE(con, nullptr);
+  if (!con) { ADD_FAILURE() << "no con"; return 1e9; }
   RigidBody<2>* rb = nullptr;
   for (auto& b : sim.other_bodies)
     if (auto* r = dynamic_cast<RigidBody<2>*>(b.get())) rb = r;
-  ASSERT_NE(rb, nullptr);
+  if (!rb) { ADD_FAILURE() << "no rb"; return 1e9; }
   // The mesh's mass is the profile's (per metre), nodes at half the SPH spacing on the surface.
   const double rho = 7850.0;
   EXPECT_NEAR(rb->mass() / (rho * g.volume(2)), 1.0, 1e-3);
@@ -126,6 +130,16 @@ TEST(ContactOgive, RigidOgiveAt600MetresPerSecondNoPenetrationMomentumEnergy) {
   EXPECT_GT(max_contact, 0.0);
   EXPECT_GT(v1, v0);            // slowed
   EXPECT_GT(-tip_y, 0.08);      // the nose is in the target
+  return min_dist / dp;
+}
+}  // namespace
+
+TEST(ContactOgive, RigidOgiveAt600MetresPerSecondNoPenetrationMomentumEnergy) { run_2d("particle"); }
+
+// smoothing = "average" (the node as a background particle of its own, smaller h): the same
+// checks, and the particles come closer to the surface (measured 0.86 spacings against 1.38).
+TEST(ContactOgive, AverageSmoothingHoldsAt600MetresPerSecondWithLessStandOff) {
+  EXPECT_LT(run_2d("average"), 1.0);
 }
 
 // Coarse 3D quarter model (two symmetry planes x = 0, z = 0; ogive held on the axis), run by hand:
