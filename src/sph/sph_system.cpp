@@ -173,6 +173,7 @@ void SphSystem<D>::refresh_ghost_state() {
 
 template <int D>
 void SphSystem<D>::prepare(double time) {
+  pair_cache_ok_ = false;  // positions moved (drift)
   refresh_ghost_kinematics();
   if (nlist_.builds() > 0 && !nlist_.needs_rebuild(p.x, p.h)) return;
   // Re-sort along a Morton curve from time to time (memory locality), then ghosts and lists.
@@ -212,8 +213,12 @@ void SphSystem<D>::rates(double dt) {
   }
   // What the pair loop reads of a neighbour, packed in one cache line (random access is the
   // cost of this loop, not the arithmetic).
-  struct Packed { Vec<D> x, v; double h, vol; };
-  std::vector<Packed> pk(p.size());
+  rpk_.resize(p.size());
+  RatesPacked* const pk = rpk_.data();
+  pair_j_.resize(nlist_.pair_count());
+  pair_f_.resize(nlist_.pair_count());
+  pair_n_.resize(n);
+  const uint32_t* const offs = nlist_.offsets().data();
   // Who takes part in this step's pair sums (rates and forces alike): the points not eroded
   // when the step's rates begin. A point that erodes in this step's material update still
   // closes the step's forces (with zero stress), so its pairs' work matches the stress power of
@@ -221,7 +226,7 @@ void SphSystem<D>::rates(double dt) {
   active_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
-    pk[k] = Packed{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
+    pk[k] = RatesPacked{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
     const size_t src = k < n ? k : p.ghost_source[k];
     active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
   }
@@ -230,18 +235,25 @@ void SphSystem<D>::rates(double dt) {
     if (!active_[i]) {  // eroded: out of the continuum, no rates (density, energy, h frozen)
       p.L[i] = Mat3{};
       p.Binv[i] = Sym3::identity();
+      pair_n_[i] = 0;
       continue;
     }
     double Ls[D][D] = {}, Bs[D][D] = {};  // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W
     const Vec<D> xi = p.x[i], vi = p.vp[i];
     const double hi = p.h[i];
+    uint32_t* const cj = pair_j_.data() + offs[i];
+    double* const cf = pair_f_.data() + offs[i];
+    uint32_t cnt = 0;
     for (uint32_t j : nlist_.neighbors(i)) {
       if (!active_[j]) continue;
-      const Packed& q = pk[j];
+      const RatesPacked& q = pk[j];
       const Vec<D> dx = xi - q.x;
       const double r = norm(dx);
       const double f = kernel_.grad_over_r_hinv(r, 2.0 / (hi + q.h));
       if (f == 0.0) continue;
+      cj[cnt] = j;  // kept for the forces of this step (same x and h there)
+      cf[cnt] = f;
+      ++cnt;
       const double w = q.vol * f;
       const Vec<D> dv = q.v - vi;
       for (int b = 0; b < D; ++b) {
@@ -252,6 +264,7 @@ void SphSystem<D>::rates(double dt) {
         }
       }
     }
+    pair_n_[i] = cnt;
     Mat3 L;
     Eigen::Matrix<double, D, D> B;
     for (int a = 0; a < D; ++a)
@@ -278,6 +291,7 @@ void SphSystem<D>::rates(double dt) {
     if (axi) L(2, 2) = vi[0] / xi[0];  // hoop rate v_r / r
     p.L[i] = L;
   }
+  pair_cache_ok_ = true;
   // Second pass (the first one reads the densities of neighbours): the volumes the sums just
   // used are kept as the forces' weights (eta_w), so continuity, momentum and energy use one set
   // of volumes and energy stays exact; then density and the next smoothing length advance.
@@ -304,7 +318,36 @@ double SphSystem<D>::stress_power(size_t i) const {
 }
 
 template <int D>
+void SphSystem<D>::fill_pair_cache() {
+  // The pair selection and kernel factor of rates(), for a caller that did not run them.
+  const size_t n = p.n_real;
+  pair_j_.resize(nlist_.pair_count());
+  pair_f_.resize(nlist_.pair_count());
+  pair_n_.resize(n);
+  const uint32_t* const offs = nlist_.offsets().data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t cnt = 0;
+    if (active_[i]) {
+      const Vec<D> xi = p.x[i];
+      const double hi = p.h[i];
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const double f = kernel_.grad_over_r_hinv(norm(xi - p.x[j]), 2.0 / (hi + p.h[j]));
+        if (f == 0.0) continue;
+        pair_j_[offs[i] + cnt] = j;
+        pair_f_[offs[i] + cnt] = f;
+        ++cnt;
+      }
+    }
+    pair_n_[i] = cnt;
+  }
+  pair_cache_ok_ = true;
+}
+
+template <int D>
 void SphSystem<D>::finish_forces(double dt) {
+  pair_cache_ok_ = false;  // h advances
   const size_t n = p.n_real;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) p.h[i] = p.h_next[i];
@@ -394,41 +437,48 @@ void SphSystem<D>::internal_forces(double time) {
     active_.resize(p.size());
     for (size_t k = 0; k < p.size(); ++k)
       active_[k] = (p.pt.status[k < n ? k : p.ghost_source[k]] & kEroded) ? 0 : 1;
+    pair_cache_ok_ = false;
   }
+  if (!pair_cache_ok_) fill_pair_cache();
   // Per point (ghosts included): A_k = S_k B_k^-1 with S = sigma (r sigma axisymmetric), so a
   // pair's stress force is m_j (A_i + A_j) grad W / (eta_i eta_j) (seed Eq. 6 form: A_k / eta_k^2).
   const bool sq = opt_.rho_squared_form;
   using MatD = std::array<double, D * D>;
-  std::vector<MatD> A(p.size());
-  std::vector<double> inv_eta(p.size());
-  // What the pair loop reads of a neighbour besides A, packed together (random access dominates).
-  struct Packed { Vec<D> x, v; double h, c, eta, m; };
-  std::vector<Packed> pk(p.size());
+  // What the pair loop reads of a neighbour, A included, packed together (random access dominates).
+  fpk_.resize(p.size());
+  ForcesPacked* const pk = fpk_.data();
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
-    pk[k] = Packed{p.x[k], p.vp[k], p.h[k], p.pt.c[k], p.eta_w[k], planar_mass(k)};
+    ForcesPacked& pkk = pk[k];
+    pkk.x = p.x[k];
+    pkk.v = p.vp[k];
+    pkk.h = p.h[k];
+    pkk.c = p.pt.c[k];
+    pkk.eta = p.eta_w[k];
+    pkk.m = planar_mass(k);
     Sym3 sg = p.pt.s[k];
     const bool er = p.pt.status[k] & kEroded;
     if (er) sg = Sym3{};
     const double pr = er ? 0.0 : p.pt.p[k];
     sg[0] -= pr; sg[1] -= pr; sg[2] -= pr;
     if (axi) sg *= std::abs(p.x[k][0]);
-    inv_eta[k] = 1.0 / p.eta_w[k];
-    const double scale = sq ? inv_eta[k] * inv_eta[k] : 1.0;
+    const double inv_eta = 1.0 / p.eta_w[k];
+    const double scale = sq ? inv_eta * inv_eta : 1.0;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         double acc = 0.0;
         for (int c = 0; c < D; ++c) acc += sg(a, c) * p.Binv[k](c, b);
-        A[k][a * D + b] = acc * scale;
+        pkk.A[a * D + b] = acc * scale;
       }
   }
+  const uint32_t* const offs = nlist_.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
     Vec<D> acc{};
     double de = 0.0, mu_max = 0.0;
     const Vec<D> xi = p.x[i], vi = p.vp[i];
-    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = inv_eta[i];
-    const MatD& Ai = A[i];
+    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
+    const MatD Ai = pk[i].A;
     const bool eroded_i = p.pt.status[i] & kEroded;
     if (!active_[i]) {  // eroded before this step: no pair forces, no heating (body forces only)
       p.a[i] = Vec<D>{};
@@ -438,21 +488,23 @@ void SphSystem<D>::internal_forces(double time) {
     }
     // Pairs with an eroded neighbour are skipped on both sides, so pair forces stay equal and
     // opposite (momentum exact) and match the velocity gradient of the rates (energy exact).
-    for (uint32_t j : nlist_.neighbors(i)) {
-      if (!active_[j]) continue;
-      const Packed& q = pk[j];
+    // The pair cache holds the active partners inside the support with f from rates().
+    const uint32_t* const cj = pair_j_.data() + offs[i];
+    const double* const cf = pair_f_.data() + offs[i];
+    const uint32_t cnt = pair_n_[i];
+    const bool as_i = use_as && as_on_[i];
+    for (uint32_t c = 0; c < cnt; ++c) {
+      const uint32_t j = cj[c];
+      const double f = cf[c];
+      const ForcesPacked& q = pk[j];
       const Vec<D> dx = xi - q.x;
       const double r2 = norm2(dx);
-      const double r = std::sqrt(r2);
-      const double hinv = 2.0 / (hi + q.h);
-      const double f = kernel_.grad_over_r_hinv(r, hinv);
-      if (f == 0.0) continue;
-      const double hij = 1.0 / hinv;
       const Vec<D> dv = vi - q.v;
       const double vr = dot(dv, dx);
       // Monaghan (1992) viscosity, on approach only.
       double visc = 0.0;
       if (vr < 0.0) {
+        const double hij = 1.0 / (2.0 / (hi + q.h));  // as 1 / hinv of the kernel factor
         const double mu = hij * vr / (r2 + 0.01 * hij * hij);
         const double cij = 0.5 * (ci + q.c);
         const double etaij = 0.5 * (eti + q.eta);
@@ -463,7 +515,7 @@ void SphSystem<D>::internal_forces(double time) {
       // with corrected gradients: exactly conservative with the sigma:D energy, and free of the
       // spurious force a uniform pressure feels across a density jump in the seed Eq. 6 form.
       const double w_ij = sq ? 1.0 : ieti / q.eta;
-      const MatD& Aj = A[j];
+      const MatD& Aj = q.A;
       const double mj = q.m;
       Vec<D> g;
       for (int a = 0; a < D; ++a) {
@@ -471,8 +523,10 @@ void SphSystem<D>::internal_forces(double time) {
         for (int b = 0; b < D; ++b) sa += w_ij * (Ai[a * D + b] + Aj[a * D + b]) * dx[b];
         g[a] = sa;
       }
-      if (use_as && (as_on_[i] | as_on_[j])) {
+      if (as_i || (use_as && as_on_[j])) {
         // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
+        const double r = std::sqrt(r2);
+        const double hinv = 2.0 / (hi + q.h);
         const double fij = kernel_.shape(r * hinv) * inv_shape_dp;
         const double fn = as_n == 4.0 ? (fij * fij) * (fij * fij) : std::pow(fij, as_n);
         const Sym3 Ras = (fn * ieti / q.eta) * (art_stress_[i] + art_stress_[j]);

@@ -5,6 +5,7 @@
 // Monaghan artificial viscosity, Monaghan (2000) / Gray et al. (2001) artificial stress,
 // variable smoothing length h = h0 (eta0/eta)^(1/D), and the 2D axisymmetric form of
 // docs/theory.md (planar sums on eta = r rho with S = r sigma, plus hoop terms).
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +85,22 @@ class SphSystem final : public Body<D> {
   std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
   bool any_art_stress_ = false;
   size_t rebuilds_since_sort_ = 0;
+
+  /// Fill pair_j_, pair_f_, pair_n_ from the current x and h (what rates() does on the way).
+  void fill_pair_cache();
+  // Per-step pair cache, aligned with the neighbour list's CSR slices: for query point i, the
+  // first pair_n_[i] slots from offsets()[i] hold the active partners j inside the support and
+  // the kernel factor f = grad_over_r_hinv(r_ij, 2 / (h_i + h_j)) that rates() computed. Within
+  // one step rates() and internal_forces() see the same x (drift is before prepare) and the same
+  // h (it advances in finish_forces), so the forces reuse f instead of recomputing r and W'.
+  std::vector<uint32_t> pair_j_, pair_n_;
+  std::vector<double> pair_f_;
+  bool pair_cache_ok_ = false;  // set by rates(), cleared by prepare() and finish_forces()
+  // What the pair loops read of a neighbour, packed (random access is the cost of these loops).
+  struct alignas(64) RatesPacked { Vec<D> x, v; double h, vol; };
+  struct alignas(32) ForcesPacked { Vec<D> x, v; double h, c, eta, m; std::array<double, D * D> A; };
+  std::vector<RatesPacked> rpk_;
+  std::vector<ForcesPacked> fpk_;
 };
 
 }  // namespace bastion
