@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 #include "solver/simulation.hpp"
 
@@ -86,62 +87,88 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
       head_[k] = static_cast<int>(s);
     }
     const double nexp = opt_.exponent;
-    for (size_t i = 0; i < p.n_real; ++i) {
-      // Eroded particles are out of the calculation: they fly on with their momentum (and body
-      // forces) and meet nothing, neither particles nor surfaces.
-      if (p.body[i] != body_ || (p.pt.status[i] & kEroded)) continue;
-      const double h = p.h0[i], rs = Kernel<D>::kSupport * h;
-      std::array<long, D> c0, c1;
-      bool out = false;
-      for (int a = 0; a < D; ++a) {
-        const double u = (p.x[i][a] - lo[a]) / cell;
-        c0[a] = static_cast<long>(std::floor(u - rs / cell));
-        c1[a] = static_cast<long>(std::floor(u + rs / cell));
-        if (c1[a] < 0 || c0[a] > nc[a] - 1) out = true;
-        c0[a] = std::max(c0[a], 0L);
-        c1[a] = std::min(c1[a], nc[a] - 1);
-      }
-      if (out) continue;
-      const double Vi = p.m[i] / rho0_;
-      const double W0 = kern.value(h / h_factor_, h);
-      const double pref = Vi * V0_ * K_;
-      Vec<D> Fi{};
-      std::array<long, D> c = c0;
-      for (;;) {
-        for (int s = head_[flat(c)]; s >= 0; s = next_[s]) {
-          const int j = ids_[s];
-          const Vec<D> xij = p.x[i] - X[j];
-          const double r = norm(xij);
-          if (r >= rs) continue;
-          const double g = kern.value(r, h) / W0;
-          const double gn1 = std::pow(g, nexp - 1.0);
-          potential_ += pref * gn1 * g;
-          const Vec<D> F = (-pref * nexp * gn1 / W0 * kern.grad_over_r(r, h)) * xij;  // repulsive
-          Fi += F;
-          nodes_->f[j] -= F;
-          // Pair stiffness for the step: radial |E''| and transverse |E'|/r, the larger of its
-          // values at r and at 0.8 r (a particle closing in during the step).
-          double kij = 0.0;
-          for (const double rr : {r, 0.8 * r}) {
-            const double d = 1e-4 * h;
-            auto E = [&](double x) { return std::pow(kern.value(std::max(x, 0.0), h) / W0, nexp); };
-            const double e2 = std::abs(E(rr + d) - 2.0 * E(rr) + E(std::abs(rr - d))) / (d * d);
-            const double g1 = kern.value(rr, h) / W0;
-            const double e1 = nexp * std::pow(g1, nexp - 1.0) / W0 * std::abs(kern.grad_over_r(rr, h));
-            kij = std::max(kij, pref * (e2 + e1));
+    // Particles in parallel (each gathers its own force and stiffness); the node reactions, the
+    // node stiffnesses and the potential are then summed serially in ascending particle order,
+    // the order of a serial loop, so the result is the same bit for bit for any thread count.
+    const int nthreads = omp_get_max_threads();
+    if (static_cast<int>(thread_pairs_.size()) < nthreads) thread_pairs_.resize(nthreads);
+    const long nreal = static_cast<long>(p.n_real);
+    int used_threads = 1;
+#pragma omp parallel
+    {
+      const int tid = omp_get_thread_num();
+#pragma omp single
+      used_threads = omp_get_num_threads();
+      auto& recs = thread_pairs_[tid];
+      recs.clear();
+#pragma omp for schedule(static)
+      for (long ii = 0; ii < nreal; ++ii) {
+        const size_t i = static_cast<size_t>(ii);
+        // Eroded particles are out of the calculation: they fly on with their momentum (and body
+        // forces) and meet nothing, neither particles nor surfaces.
+        if (p.body[i] != body_ || (p.pt.status[i] & kEroded)) continue;
+        const double h = p.h0[i], rs = Kernel<D>::kSupport * h;
+        std::array<long, D> c0, c1;
+        bool out = false;
+        for (int a = 0; a < D; ++a) {
+          const double u = (p.x[i][a] - lo[a]) / cell;
+          c0[a] = static_cast<long>(std::floor(u - rs / cell));
+          c1[a] = static_cast<long>(std::floor(u + rs / cell));
+          if (c1[a] < 0 || c0[a] > nc[a] - 1) out = true;
+          c0[a] = std::max(c0[a], 0L);
+          c1[a] = std::min(c1[a], nc[a] - 1);
+        }
+        if (out) continue;
+        const double Vi = p.m[i] / rho0_;
+        const double W0 = kern.value(h / h_factor_, h);
+        const double pref = Vi * V0_ * K_;
+        Vec<D> Fi{};
+        std::array<long, D> c = c0;
+        for (;;) {
+          for (int s = head_[flat(c)]; s >= 0; s = next_[s]) {
+            const int j = ids_[s];
+            const Vec<D> xij = p.x[i] - X[j];
+            const double r = norm(xij);
+            if (r >= rs) continue;
+            const double g = kern.value(r, h) / W0;
+            const double gn1 = std::pow(g, nexp - 1.0);
+            const double pot = pref * gn1 * g;
+            const Vec<D> F = (-pref * nexp * gn1 / W0 * kern.grad_over_r(r, h)) * xij;  // repulsive
+            Fi += F;
+            // Pair stiffness for the step: radial |E''| and transverse |E'|/r, the larger of its
+            // values at r and at 0.8 r (a particle closing in during the step).
+            double kij = 0.0;
+            for (const double rr : {r, 0.8 * r}) {
+              const double d = 1e-4 * h;
+              auto E = [&](double x) { return std::pow(kern.value(std::max(x, 0.0), h) / W0, nexp); };
+              const double e2 = std::abs(E(rr + d) - 2.0 * E(rr) + E(std::abs(rr - d))) / (d * d);
+              const double g1 = kern.value(rr, h) / W0;
+              const double e1 = nexp * std::pow(g1, nexp - 1.0) / W0 * std::abs(kern.grad_over_r(rr, h));
+              kij = std::max(kij, pref * (e2 + e1));
+            }
+            kp_[i] += kij;
+            recs.push_back(PairRecord{F, pot, kij, s});
           }
-          kp_[i] += kij;
-          kn_[s] += kij;
-          ++pairs_;
+          int a = 0;
+          for (; a < D; ++a) {
+            if (++c[a] <= c1[a]) break;
+            c[a] = c0[a];
+          }
+          if (a == D) break;
         }
-        int a = 0;
-        for (; a < D; ++a) {
-          if (++c[a] <= c1[a]) break;
-          c[a] = c0[a];
-        }
-        if (a == D) break;
+        if (kp_[i] > 0.0) p.a[i] += (1.0 / p.m[i]) * Fi;
       }
-      if (kp_[i] > 0.0) p.a[i] += (1.0 / p.m[i]) * Fi;
+    }
+    // schedule(static) gives thread t the t-th contiguous block of particles: thread order is
+    // particle order.
+    for (int t = 0; t < used_threads; ++t) {
+      for (const PairRecord& rec : thread_pairs_[t]) {
+        const int j = ids_[rec.s];
+        potential_ += rec.pot;
+        nodes_->f[j] -= rec.F;
+        kn_[rec.s] += rec.kij;
+        ++pairs_;
+      }
     }
   }
 }

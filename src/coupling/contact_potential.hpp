@@ -73,6 +73,12 @@ class ContactPotential final : public Interaction<D> {
   size_t pairs_ = 0;
   std::vector<double> kp_, kn_;       // summed pair stiffness per particle / per node (N/m per m planar)
   std::vector<int> head_, next_;      // cell grid
+  struct PairRecord {                 // one particle-node pair of forces(), for the serial sums
+    Vec<D> F;                         // force on the particle (the node gets -F)
+    double pot, kij;
+    int s;                            // index into ids_
+  };
+  std::vector<std::vector<PairRecord>> thread_pairs_;  // per thread, in its particle order
 };
 
 }  // namespace bastion
