@@ -14,6 +14,12 @@ namespace bastion {
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+// Two doubles in one SSE register (GCC/Clang vector extension): the 2D pair loops work on
+// whole vectors. Lane-wise IEEE operations in the same order as the scalar code, so the
+// results are the same bit for bit.
+typedef double V2 __attribute__((vector_size(16)));
+inline V2 load2(const Vec<2>& a) { return V2{a[0], a[1]}; }
+
 /// Mirror a symmetric tensor across the planes in `flip` (bit k: axis k): components with
 /// exactly one index on a flipped axis change sign.
 inline Sym3 mirror_tensor(Sym3 t, uint8_t flip) {
@@ -238,13 +244,40 @@ void SphSystem<D>::rates(double dt) {
       pair_n_[i] = 0;
       continue;
     }
-    double Ls[D][D] = {}, Bs[D][D] = {};  // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W
+    // Transposed sums (LsT[b][a] = L_ab), so that the inner loop runs over contiguous a:
+    // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W.
+    double LsT[D][D] = {}, BsT[D][D] = {};
     const Vec<D> xi = p.x[i], vi = p.vp[i];
     const double hi = p.h[i];
     uint32_t* const cj = pair_j_.data() + offs[i];
     double* const cf = pair_f_.data() + offs[i];
     uint32_t cnt = 0;
-    for (uint32_t j : nlist_.neighbors(i)) {
+    if constexpr (D == 2) {
+      const V2 xi2 = load2(xi), vi2 = load2(vi);
+      V2 L0{}, L1{}, B0{}, B1{};  // columns b = 0, 1 of the sums
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const RatesPacked& q = pk[j];
+        const V2 dx = xi2 - load2(q.x);
+        const double r = std::sqrt(0.0 + dx[0] * dx[0] + dx[1] * dx[1]);
+        const double f = kernel_.grad_over_r_hinv(r, 2.0 / (hi + q.h));
+        if (f == 0.0) continue;
+        cj[cnt] = j;
+        cf[cnt] = f;
+        ++cnt;
+        const double w = q.vol * f;
+        const V2 dv = load2(q.v) - vi2;
+        const double wdx0 = w * dx[0], wdx1 = w * dx[1];
+        L0 += dv * wdx0;
+        B0 -= dx * wdx0;
+        L1 += dv * wdx1;
+        B1 -= dx * wdx1;
+      }
+      for (int a = 0; a < 2; ++a) {
+        LsT[0][a] = L0[a]; LsT[1][a] = L1[a];
+        BsT[0][a] = B0[a]; BsT[1][a] = B1[a];
+      }
+    } else for (uint32_t j : nlist_.neighbors(i)) {
       if (!active_[j]) continue;
       const RatesPacked& q = pk[j];
       const Vec<D> dx = xi - q.x;
@@ -259,8 +292,8 @@ void SphSystem<D>::rates(double dt) {
       for (int b = 0; b < D; ++b) {
         const double wdx = w * dx[b];
         for (int a = 0; a < D; ++a) {
-          Ls[a][b] += dv[a] * wdx;
-          Bs[a][b] -= dx[a] * wdx;
+          LsT[b][a] += dv[a] * wdx;
+          BsT[b][a] -= dx[a] * wdx;
         }
       }
     }
@@ -268,7 +301,7 @@ void SphSystem<D>::rates(double dt) {
     Mat3 L;
     Eigen::Matrix<double, D, D> B;
     for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) { L(a, b) = Ls[a][b]; B(a, b) = Bs[a][b]; }
+      for (int b = 0; b < D; ++b) { L(a, b) = LsT[b][a]; B(a, b) = BsT[b][a]; }
     // Randles & Libersky (1996) / Bonet & Lok (1999) correction: grad W -> B^-1 grad W makes the
     // velocity gradient exact for linear fields, so the continuity density stays equal to mass
     // over particle volume through shocks, rarefactions and at free surfaces. The momentum
@@ -455,6 +488,7 @@ void SphSystem<D>::internal_forces(double time) {
     pkk.h = p.h[k];
     pkk.c = p.pt.c[k];
     pkk.eta = p.eta_w[k];
+    pkk.ieta = 1.0 / p.eta_w[k];
     pkk.m = planar_mass(k);
     Sym3 sg = p.pt.s[k];
     const bool er = p.pt.status[k] & kEroded;
@@ -462,13 +496,12 @@ void SphSystem<D>::internal_forces(double time) {
     const double pr = er ? 0.0 : p.pt.p[k];
     sg[0] -= pr; sg[1] -= pr; sg[2] -= pr;
     if (axi) sg *= std::abs(p.x[k][0]);
-    const double inv_eta = 1.0 / p.eta_w[k];
-    const double scale = sq ? inv_eta * inv_eta : 1.0;
+    const double scale = sq ? pkk.ieta * pkk.ieta : 1.0;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         double acc = 0.0;
         for (int c = 0; c < D; ++c) acc += sg(a, c) * p.Binv[k](c, b);
-        pkk.A[a * D + b] = acc * scale;
+        pkk.A[b * D + a] = acc * scale;  // column-major: the pair loop runs over contiguous a
       }
   }
   const uint32_t* const offs = nlist_.offsets().data();
@@ -493,18 +526,32 @@ void SphSystem<D>::internal_forces(double time) {
     const double* const cf = pair_f_.data() + offs[i];
     const uint32_t cnt = pair_n_[i];
     const bool as_i = use_as && as_on_[i];
+    [[maybe_unused]] V2 xi2{}, vi2{}, acc2{};
+    if constexpr (D == 2) { xi2 = load2(xi); vi2 = load2(vi); }
     for (uint32_t c = 0; c < cnt; ++c) {
       const uint32_t j = cj[c];
       const double f = cf[c];
       const ForcesPacked& q = pk[j];
-      const Vec<D> dx = xi - q.x;
-      const double r2 = norm2(dx);
-      const Vec<D> dv = vi - q.v;
-      const double vr = dot(dv, dx);
+      Vec<D> dx, dv;
+      double r2, vr;
+      [[maybe_unused]] V2 dx2, dv2;
+      if constexpr (D == 2) {
+        dx2 = xi2 - load2(q.x);
+        dv2 = vi2 - load2(q.v);
+        r2 = 0.0 + dx2[0] * dx2[0] + dx2[1] * dx2[1];
+        vr = 0.0 + dv2[0] * dx2[0] + dv2[1] * dx2[1];
+        dx[0] = dx2[0]; dx[1] = dx2[1];
+        dv[0] = dv2[0]; dv[1] = dv2[1];
+      } else {
+        dx = xi - q.x;
+        r2 = norm2(dx);
+        dv = vi - q.v;
+        vr = dot(dv, dx);
+      }
       // Monaghan (1992) viscosity, on approach only.
       double visc = 0.0;
       if (vr < 0.0) {
-        const double hij = 1.0 / (2.0 / (hi + q.h));  // as 1 / hinv of the kernel factor
+        const double hij = 0.5 * (hi + q.h);
         const double mu = hij * vr / (r2 + 0.01 * hij * hij);
         const double cij = 0.5 * (ci + q.c);
         const double etaij = 0.5 * (eti + q.eta);
@@ -514,14 +561,19 @@ void SphSystem<D>::internal_forces(double time) {
       // Momentum in the (sigma_i + sigma_j) / (rho_i rho_j) form (Monaghan 1992 Eq. 3.4 family)
       // with corrected gradients: exactly conservative with the sigma:D energy, and free of the
       // spurious force a uniform pressure feels across a density jump in the seed Eq. 6 form.
-      const double w_ij = sq ? 1.0 : ieti / q.eta;
+      const double w_ij = sq ? 1.0 : ieti * q.ieta;
       const MatD& Aj = q.A;
       const double mj = q.m;
       Vec<D> g;
-      for (int a = 0; a < D; ++a) {
-        double sa = -visc * dx[a];
-        for (int b = 0; b < D; ++b) sa += w_ij * (Ai[a * D + b] + Aj[a * D + b]) * dx[b];
-        g[a] = sa;
+      if constexpr (D == 2) {
+        V2 g2 = -visc * dx2;
+        g2 += (w_ij * (V2{Ai[0], Ai[1]} + V2{Aj[0], Aj[1]})) * dx2[0];
+        g2 += (w_ij * (V2{Ai[2], Ai[3]} + V2{Aj[2], Aj[3]})) * dx2[1];
+        g[0] = g2[0]; g[1] = g2[1];
+      } else {
+        for (int a = 0; a < D; ++a) g[a] = -visc * dx[a];
+        for (int b = 0; b < D; ++b)
+          for (int a = 0; a < D; ++a) g[a] += w_ij * (Ai[b * D + a] + Aj[b * D + a]) * dx[b];
       }
       if (as_i || (use_as && as_on_[j])) {
         // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
@@ -529,7 +581,7 @@ void SphSystem<D>::internal_forces(double time) {
         const double hinv = 2.0 / (hi + q.h);
         const double fij = kernel_.shape(r * hinv) * inv_shape_dp;
         const double fn = as_n == 4.0 ? (fij * fij) * (fij * fij) : std::pow(fij, as_n);
-        const Sym3 Ras = (fn * ieti / q.eta) * (art_stress_[i] + art_stress_[j]);
+        const Sym3 Ras = (fn * ieti * q.ieta) * (art_stress_[i] + art_stress_[j]);
         double as_work = 0.0;
         for (int a = 0; a < D; ++a) {
           double sa = 0.0;
@@ -540,10 +592,12 @@ void SphSystem<D>::internal_forces(double time) {
         de -= 0.5 * mj * f * as_work;  // its pair work, shared half and half: energy stays exact
       }
       const double mf = mj * f;
-      for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
+      if constexpr (D == 2) acc2 += V2{g[0], g[1]} * mf;
+      else for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
       // Viscous heating (the dissipative part of the pair work).
       if (visc != 0.0) de += 0.5 * mf * visc * vr;
     }
+    if constexpr (D == 2) { acc[0] = acc2[0]; acc[1] = acc2[1]; }
     // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.
     const double rho_w = axi ? eti / std::abs(xi[0]) : eti;
     if (axi && !eroded_i) {

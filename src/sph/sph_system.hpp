@@ -98,7 +98,7 @@ class SphSystem final : public Body<D> {
   bool pair_cache_ok_ = false;  // set by rates(), cleared by prepare() and finish_forces()
   // What the pair loops read of a neighbour, packed (random access is the cost of these loops).
   struct alignas(64) RatesPacked { Vec<D> x, v; double h, vol; };
-  struct alignas(32) ForcesPacked { Vec<D> x, v; double h, c, eta, m; std::array<double, D * D> A; };
+  struct alignas(64) ForcesPacked { Vec<D> x, v; double h, c, eta, ieta, m; std::array<double, D * D> A; };
   std::vector<RatesPacked> rpk_;
   std::vector<ForcesPacked> fpk_;
 };
