@@ -277,6 +277,36 @@ void SphSystem<D>::rates(double dt) {
         LsT[0][a] = L0[a]; LsT[1][a] = L1[a];
         BsT[0][a] = B0[a]; BsT[1][a] = B1[a];
       }
+    } else if constexpr (D == 3) {
+      // Components 0, 1 in one register, 2 alone; the third components of L and B share one
+      // register as {L_2b, B_2b} (B -= d w is B += (-d) w exactly).
+      const V2 xi01{xi[0], xi[1]}, vi01{vi[0], vi[1]};
+      V2 L01[3] = {}, B01[3] = {}, LB2[3] = {};
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const RatesPacked& q = pk[j];
+        const V2 d01 = xi01 - V2{q.x[0], q.x[1]};
+        const double d2 = xi[2] - q.x[2];
+        const double r = std::sqrt(0.0 + d01[0] * d01[0] + d01[1] * d01[1] + d2 * d2);
+        const double f = kernel_.grad_over_r_hinv(r, 2.0 / (hi + q.h));
+        if (f == 0.0) continue;
+        cj[cnt] = j;
+        cf[cnt] = f;
+        ++cnt;
+        const double w = q.vol * f;
+        const V2 v01 = V2{q.v[0], q.v[1]} - vi01;
+        const V2 vd2{q.v[2] - vi[2], -d2};
+        const double wdx[3] = {w * d01[0], w * d01[1], w * d2};
+        for (int b = 0; b < 3; ++b) {
+          L01[b] += v01 * wdx[b];
+          B01[b] -= d01 * wdx[b];
+          LB2[b] += vd2 * wdx[b];
+        }
+      }
+      for (int b = 0; b < 3; ++b) {
+        LsT[b][0] = L01[b][0]; LsT[b][1] = L01[b][1]; LsT[b][2] = LB2[b][0];
+        BsT[b][0] = B01[b][0]; BsT[b][1] = B01[b][1]; BsT[b][2] = LB2[b][1];
+      }
     } else for (uint32_t j : nlist_.neighbors(i)) {
       if (!active_[j]) continue;
       const RatesPacked& q = pk[j];
@@ -527,7 +557,8 @@ void SphSystem<D>::internal_forces(double time) {
     const uint32_t cnt = pair_n_[i];
     const bool as_i = use_as && as_on_[i];
     [[maybe_unused]] V2 xi2{}, vi2{}, acc2{};
-    if constexpr (D == 2) { xi2 = load2(xi); vi2 = load2(vi); }
+    [[maybe_unused]] double acc_z = 0.0;  // D = 3: acc2 holds components 0, 1
+    if constexpr (D >= 2) { xi2 = V2{xi[0], xi[1]}; vi2 = V2{vi[0], vi[1]}; }
     for (uint32_t c = 0; c < cnt; ++c) {
       const uint32_t j = cj[c];
       const double f = cf[c];
@@ -542,6 +573,13 @@ void SphSystem<D>::internal_forces(double time) {
         vr = 0.0 + dv2[0] * dx2[0] + dv2[1] * dx2[1];
         dx[0] = dx2[0]; dx[1] = dx2[1];
         dv[0] = dv2[0]; dv[1] = dv2[1];
+      } else if constexpr (D == 3) {
+        dx2 = xi2 - V2{q.x[0], q.x[1]};
+        dv2 = vi2 - V2{q.v[0], q.v[1]};
+        dx[0] = dx2[0]; dx[1] = dx2[1]; dx[2] = xi[2] - q.x[2];
+        dv[0] = dv2[0]; dv[1] = dv2[1]; dv[2] = vi[2] - q.v[2];
+        r2 = 0.0 + dx2[0] * dx2[0] + dx2[1] * dx2[1] + dx[2] * dx[2];
+        vr = 0.0 + dv2[0] * dx2[0] + dv2[1] * dx2[1] + dv[2] * dx[2];
       } else {
         dx = xi - q.x;
         r2 = norm2(dx);
@@ -570,6 +608,14 @@ void SphSystem<D>::internal_forces(double time) {
         g2 += (w_ij * (V2{Ai[0], Ai[1]} + V2{Aj[0], Aj[1]})) * dx2[0];
         g2 += (w_ij * (V2{Ai[2], Ai[3]} + V2{Aj[2], Aj[3]})) * dx2[1];
         g[0] = g2[0]; g[1] = g2[1];
+      } else if constexpr (D == 3) {
+        V2 g01 = -visc * dx2;
+        double gz = -visc * dx[2];
+        for (int b = 0; b < 3; ++b) {
+          g01 += (w_ij * (V2{Ai[3 * b], Ai[3 * b + 1]} + V2{Aj[3 * b], Aj[3 * b + 1]})) * dx[b];
+          gz += w_ij * (Ai[3 * b + 2] + Aj[3 * b + 2]) * dx[b];
+        }
+        g[0] = g01[0]; g[1] = g01[1]; g[2] = gz;
       } else {
         for (int a = 0; a < D; ++a) g[a] = -visc * dx[a];
         for (int b = 0; b < D; ++b)
@@ -593,11 +639,13 @@ void SphSystem<D>::internal_forces(double time) {
       }
       const double mf = mj * f;
       if constexpr (D == 2) acc2 += V2{g[0], g[1]} * mf;
+      else if constexpr (D == 3) { acc2 += V2{g[0], g[1]} * mf; acc_z += g[2] * mf; }
       else for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
       // Viscous heating (the dissipative part of the pair work).
       if (visc != 0.0) de += 0.5 * mf * visc * vr;
     }
     if constexpr (D == 2) { acc[0] = acc2[0]; acc[1] = acc2[1]; }
+    if constexpr (D == 3) { acc[0] = acc2[0]; acc[1] = acc2[1]; acc[2] = acc_z; }
     // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.
     const double rho_w = axi ? eti / std::abs(xi[0]) : eti;
     if (axi && !eroded_i) {
