@@ -366,7 +366,11 @@ void SphSystem<D>::rates(double dt) {
     p.drho[i] = -rho * div;
     if (dt > 0.0) p.pt.rho[i] = rho * std::exp(-dt * div);  // exponential: rho stays > 0
     if (!active_[i]) { p.h_next[i] = p.h[i]; continue; }  // L = 0: rho stays, h stays
-    const double ratio = std::pow(p.eta0[i] / eta(i), 1.0 / D);
+    // (eta0 / eta)^(1/D): exact forms instead of pow (sqrt is correctly rounded, cbrt within an ulp).
+    const double er = p.eta0[i] / eta(i);
+    double ratio = er;
+    if constexpr (D == 2) ratio = std::sqrt(er);
+    else if constexpr (D == 3) ratio = std::cbrt(er);
     p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], opt_.h_max_ratio * p.h0[i]);
   }
 }
