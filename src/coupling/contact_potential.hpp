@@ -80,6 +80,12 @@ class ContactPotential final : public Interaction<D> {
   std::vector<double> kp_, kn_;       // summed pair stiffness per particle / per node (N/m per m planar)
   std::vector<double> hn_;            // per node of ids_: its smoothing length (average smoothing), m
   std::vector<int> head_, next_;      // cell grid
+  struct PairRecord {                 // one particle-node pair of forces(), for the serial sums
+    Vec<D> F;                         // force on the particle (the node gets -F)
+    double pot, kij;
+    int s;                            // index into ids_
+  };
+  std::vector<std::vector<PairRecord>> thread_pairs_;  // per thread, in its particle order
 };
 
 }  // namespace bastion

@@ -14,6 +14,12 @@ namespace bastion {
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+// Two doubles in one SSE register (GCC/Clang vector extension): the 2D pair loops work on
+// whole vectors. Lane-wise IEEE operations in the same order as the scalar code, so the
+// results are the same bit for bit.
+typedef double V2 __attribute__((vector_size(16)));
+inline V2 load2(const Vec<2>& a) { return V2{a[0], a[1]}; }
+
 /// Mirror a symmetric tensor across the planes in `flip` (bit k: axis k): components with
 /// exactly one index on a flipped axis change sign.
 inline Sym3 mirror_tensor(Sym3 t, uint8_t flip) {
@@ -173,6 +179,7 @@ void SphSystem<D>::refresh_ghost_state() {
 
 template <int D>
 void SphSystem<D>::prepare(double time) {
+  pair_cache_ok_ = false;  // positions moved (drift)
   refresh_ghost_kinematics();
   if (nlist_.builds() > 0 && !nlist_.needs_rebuild(p.x, p.h)) return;
   // Re-sort along a Morton curve from time to time (memory locality), then ghosts and lists.
@@ -212,8 +219,12 @@ void SphSystem<D>::rates(double dt) {
   }
   // What the pair loop reads of a neighbour, packed in one cache line (random access is the
   // cost of this loop, not the arithmetic).
-  struct Packed { Vec<D> x, v; double h, vol; };
-  std::vector<Packed> pk(p.size());
+  rpk_.resize(p.size());
+  RatesPacked* const pk = rpk_.data();
+  pair_j_.resize(nlist_.pair_count());
+  pair_f_.resize(nlist_.pair_count());
+  pair_n_.resize(n);
+  const uint32_t* const offs = nlist_.offsets().data();
   // Who takes part in this step's pair sums (rates and forces alike): the points not eroded
   // when the step's rates begin. A point that erodes in this step's material update still
   // closes the step's forces (with zero stress), so its pairs' work matches the stress power of
@@ -221,7 +232,7 @@ void SphSystem<D>::rates(double dt) {
   active_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
-    pk[k] = Packed{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
+    pk[k] = RatesPacked{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
     const size_t src = k < n ? k : p.ghost_source[k];
     active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
   }
@@ -230,32 +241,97 @@ void SphSystem<D>::rates(double dt) {
     if (!active_[i]) {  // eroded: out of the continuum, no rates (density, energy, h frozen)
       p.L[i] = Mat3{};
       p.Binv[i] = Sym3::identity();
+      pair_n_[i] = 0;
       continue;
     }
-    double Ls[D][D] = {}, Bs[D][D] = {};  // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W
+    // Transposed sums (LsT[b][a] = L_ab), so that the inner loop runs over contiguous a:
+    // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W.
+    double LsT[D][D] = {}, BsT[D][D] = {};
     const Vec<D> xi = p.x[i], vi = p.vp[i];
     const double hi = p.h[i];
-    for (uint32_t j : nlist_.neighbors(i)) {
+    uint32_t* const cj = pair_j_.data() + offs[i];
+    double* const cf = pair_f_.data() + offs[i];
+    uint32_t cnt = 0;
+    if constexpr (D == 2) {
+      const V2 xi2 = load2(xi), vi2 = load2(vi);
+      V2 L0{}, L1{}, B0{}, B1{};  // columns b = 0, 1 of the sums
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const RatesPacked& q = pk[j];
+        const V2 dx = xi2 - load2(q.x);
+        const double r = std::sqrt(0.0 + dx[0] * dx[0] + dx[1] * dx[1]);
+        const double f = kernel_.grad_over_r_hinv(r, 2.0 / (hi + q.h));
+        if (f == 0.0) continue;
+        cj[cnt] = j;
+        cf[cnt] = f;
+        ++cnt;
+        const double w = q.vol * f;
+        const V2 dv = load2(q.v) - vi2;
+        const double wdx0 = w * dx[0], wdx1 = w * dx[1];
+        L0 += dv * wdx0;
+        B0 -= dx * wdx0;
+        L1 += dv * wdx1;
+        B1 -= dx * wdx1;
+      }
+      for (int a = 0; a < 2; ++a) {
+        LsT[0][a] = L0[a]; LsT[1][a] = L1[a];
+        BsT[0][a] = B0[a]; BsT[1][a] = B1[a];
+      }
+    } else if constexpr (D == 3) {
+      // Components 0, 1 in one register, 2 alone; the third components of L and B share one
+      // register as {L_2b, B_2b} (B -= d w is B += (-d) w exactly).
+      const V2 xi01{xi[0], xi[1]}, vi01{vi[0], vi[1]};
+      V2 L01[3] = {}, B01[3] = {}, LB2[3] = {};
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const RatesPacked& q = pk[j];
+        const V2 d01 = xi01 - V2{q.x[0], q.x[1]};
+        const double d2 = xi[2] - q.x[2];
+        const double r = std::sqrt(0.0 + d01[0] * d01[0] + d01[1] * d01[1] + d2 * d2);
+        const double f = kernel_.grad_over_r_hinv(r, 2.0 / (hi + q.h));
+        if (f == 0.0) continue;
+        cj[cnt] = j;
+        cf[cnt] = f;
+        ++cnt;
+        const double w = q.vol * f;
+        const V2 v01 = V2{q.v[0], q.v[1]} - vi01;
+        const V2 vd2{q.v[2] - vi[2], -d2};
+        const double wdx[3] = {w * d01[0], w * d01[1], w * d2};
+        for (int b = 0; b < 3; ++b) {
+          L01[b] += v01 * wdx[b];
+          B01[b] -= d01 * wdx[b];
+          LB2[b] += vd2 * wdx[b];
+        }
+      }
+      for (int b = 0; b < 3; ++b) {
+        LsT[b][0] = L01[b][0]; LsT[b][1] = L01[b][1]; LsT[b][2] = LB2[b][0];
+        BsT[b][0] = B01[b][0]; BsT[b][1] = B01[b][1]; BsT[b][2] = LB2[b][1];
+      }
+    } else for (uint32_t j : nlist_.neighbors(i)) {
       if (!active_[j]) continue;
-      const Packed& q = pk[j];
+      const RatesPacked& q = pk[j];
       const Vec<D> dx = xi - q.x;
       const double r = norm(dx);
       const double f = kernel_.grad_over_r_hinv(r, 2.0 / (hi + q.h));
       if (f == 0.0) continue;
+      cj[cnt] = j;  // kept for the forces of this step (same x and h there)
+      cf[cnt] = f;
+      ++cnt;
       const double w = q.vol * f;
       const Vec<D> dv = q.v - vi;
       for (int b = 0; b < D; ++b) {
         const double wdx = w * dx[b];
         for (int a = 0; a < D; ++a) {
-          Ls[a][b] += dv[a] * wdx;
-          Bs[a][b] -= dx[a] * wdx;
+          LsT[b][a] += dv[a] * wdx;
+          BsT[b][a] -= dx[a] * wdx;
         }
       }
     }
+    pair_n_[i] = cnt;
     Mat3 L;
     Eigen::Matrix<double, D, D> B;
     for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) { L(a, b) = Ls[a][b]; B(a, b) = Bs[a][b]; }
+      for (int b = 0; b < D; ++b) { L(a, b) = LsT[b][a]; B(a, b) = BsT[b][a]; }
     // Randles & Libersky (1996) / Bonet & Lok (1999) correction: grad W -> B^-1 grad W makes the
     // velocity gradient exact for linear fields, so the continuity density stays equal to mass
     // over particle volume through shocks, rarefactions and at free surfaces. The momentum
@@ -294,6 +370,7 @@ void SphSystem<D>::rates(double dt) {
     if (axi) L(2, 2) = vi[0] / xi[0];  // hoop rate v_r / r
     p.L[i] = L;
   }
+  pair_cache_ok_ = true;
   // Second pass (the first one reads the densities of neighbours): the volumes the sums just
   // used are kept as the forces' weights (eta_w), so continuity, momentum and energy use one set
   // of volumes and energy stays exact; then density and the next smoothing length advance.
@@ -305,7 +382,11 @@ void SphSystem<D>::rates(double dt) {
     p.drho[i] = -rho * div;
     if (dt > 0.0) p.pt.rho[i] = rho * std::exp(-dt * div);  // exponential: rho stays > 0
     if (!active_[i]) { p.h_next[i] = p.h[i]; continue; }  // L = 0: rho stays, h stays
-    const double ratio = std::pow(p.eta0[i] / eta(i), 1.0 / D);
+    // (eta0 / eta)^(1/D): exact forms instead of pow (sqrt is correctly rounded, cbrt within an ulp).
+    const double er = p.eta0[i] / eta(i);
+    double ratio = er;
+    if constexpr (D == 2) ratio = std::sqrt(er);
+    else if constexpr (D == 3) ratio = std::cbrt(er);
     p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], opt_.h_max_ratio * p.h0[i]);
   }
 }
@@ -320,7 +401,36 @@ double SphSystem<D>::stress_power(size_t i) const {
 }
 
 template <int D>
+void SphSystem<D>::fill_pair_cache() {
+  // The pair selection and kernel factor of rates(), for a caller that did not run them.
+  const size_t n = p.n_real;
+  pair_j_.resize(nlist_.pair_count());
+  pair_f_.resize(nlist_.pair_count());
+  pair_n_.resize(n);
+  const uint32_t* const offs = nlist_.offsets().data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t cnt = 0;
+    if (active_[i]) {
+      const Vec<D> xi = p.x[i];
+      const double hi = p.h[i];
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const double f = kernel_.grad_over_r_hinv(norm(xi - p.x[j]), 2.0 / (hi + p.h[j]));
+        if (f == 0.0) continue;
+        pair_j_[offs[i] + cnt] = j;
+        pair_f_[offs[i] + cnt] = f;
+        ++cnt;
+      }
+    }
+    pair_n_[i] = cnt;
+  }
+  pair_cache_ok_ = true;
+}
+
+template <int D>
 void SphSystem<D>::finish_forces(double dt) {
+  pair_cache_ok_ = false;  // h advances
   const size_t n = p.n_real;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) p.h[i] = p.h_next[i];
@@ -410,41 +520,48 @@ void SphSystem<D>::internal_forces(double time) {
     active_.resize(p.size());
     for (size_t k = 0; k < p.size(); ++k)
       active_[k] = (p.pt.status[k < n ? k : p.ghost_source[k]] & kEroded) ? 0 : 1;
+    pair_cache_ok_ = false;
   }
+  if (!pair_cache_ok_) fill_pair_cache();
   // Per point (ghosts included): A_k = S_k B_k^-1 with S = sigma (r sigma axisymmetric), so a
   // pair's stress force is m_j (A_i + A_j) grad W / (eta_i eta_j) (seed Eq. 6 form: A_k / eta_k^2).
   const bool sq = opt_.rho_squared_form;
   using MatD = std::array<double, D * D>;
-  std::vector<MatD> A(p.size());
-  std::vector<double> inv_eta(p.size());
-  // What the pair loop reads of a neighbour besides A, packed together (random access dominates).
-  struct Packed { Vec<D> x, v; double h, c, eta, m; };
-  std::vector<Packed> pk(p.size());
+  // What the pair loop reads of a neighbour, A included, packed together (random access dominates).
+  fpk_.resize(p.size());
+  ForcesPacked* const pk = fpk_.data();
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
-    pk[k] = Packed{p.x[k], p.vp[k], p.h[k], p.pt.c[k], p.eta_w[k], planar_mass(k)};
+    ForcesPacked& pkk = pk[k];
+    pkk.x = p.x[k];
+    pkk.v = p.vp[k];
+    pkk.h = p.h[k];
+    pkk.c = p.pt.c[k];
+    pkk.eta = p.eta_w[k];
+    pkk.ieta = 1.0 / p.eta_w[k];
+    pkk.m = planar_mass(k);
     Sym3 sg = p.pt.s[k];
     const bool er = p.pt.status[k] & kEroded;
     if (er) sg = Sym3{};
     const double pr = er ? 0.0 : p.pt.p[k];
     sg[0] -= pr; sg[1] -= pr; sg[2] -= pr;
     if (axi) sg *= std::abs(p.x[k][0]);
-    inv_eta[k] = 1.0 / p.eta_w[k];
-    const double scale = sq ? inv_eta[k] * inv_eta[k] : 1.0;
+    const double scale = sq ? pkk.ieta * pkk.ieta : 1.0;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         double acc = 0.0;
         for (int c = 0; c < D; ++c) acc += sg(a, c) * p.Binv[k](c, b);
-        A[k][a * D + b] = acc * scale;
+        pkk.A[b * D + a] = acc * scale;  // column-major: the pair loop runs over contiguous a
       }
   }
+  const uint32_t* const offs = nlist_.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
     Vec<D> acc{};
     double de = 0.0, mu_max = 0.0;
     const Vec<D> xi = p.x[i], vi = p.vp[i];
-    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = inv_eta[i];
-    const MatD& Ai = A[i];
+    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
+    const MatD Ai = pk[i].A;
     const bool eroded_i = p.pt.status[i] & kEroded;
     if (!active_[i]) {  // eroded before this step: no pair forces, no heating (body forces only)
       p.a[i] = Vec<D>{};
@@ -454,21 +571,45 @@ void SphSystem<D>::internal_forces(double time) {
     }
     // Pairs with an eroded neighbour are skipped on both sides, so pair forces stay equal and
     // opposite (momentum exact) and match the velocity gradient of the rates (energy exact).
-    for (uint32_t j : nlist_.neighbors(i)) {
-      if (!active_[j]) continue;
-      const Packed& q = pk[j];
-      const Vec<D> dx = xi - q.x;
-      const double r2 = norm2(dx);
-      const double r = std::sqrt(r2);
-      const double hinv = 2.0 / (hi + q.h);
-      const double f = kernel_.grad_over_r_hinv(r, hinv);
-      if (f == 0.0) continue;
-      const double hij = 1.0 / hinv;
-      const Vec<D> dv = vi - q.v;
-      const double vr = dot(dv, dx);
+    // The pair cache holds the active partners inside the support with f from rates().
+    const uint32_t* const cj = pair_j_.data() + offs[i];
+    const double* const cf = pair_f_.data() + offs[i];
+    const uint32_t cnt = pair_n_[i];
+    const bool as_i = use_as && as_on_[i];
+    [[maybe_unused]] V2 xi2{}, vi2{}, acc2{};
+    [[maybe_unused]] double acc_z = 0.0;  // D = 3: acc2 holds components 0, 1
+    if constexpr (D >= 2) { xi2 = V2{xi[0], xi[1]}; vi2 = V2{vi[0], vi[1]}; }
+    for (uint32_t c = 0; c < cnt; ++c) {
+      const uint32_t j = cj[c];
+      const double f = cf[c];
+      const ForcesPacked& q = pk[j];
+      Vec<D> dx, dv;
+      double r2, vr;
+      [[maybe_unused]] V2 dx2, dv2;
+      if constexpr (D == 2) {
+        dx2 = xi2 - load2(q.x);
+        dv2 = vi2 - load2(q.v);
+        r2 = 0.0 + dx2[0] * dx2[0] + dx2[1] * dx2[1];
+        vr = 0.0 + dv2[0] * dx2[0] + dv2[1] * dx2[1];
+        dx[0] = dx2[0]; dx[1] = dx2[1];
+        dv[0] = dv2[0]; dv[1] = dv2[1];
+      } else if constexpr (D == 3) {
+        dx2 = xi2 - V2{q.x[0], q.x[1]};
+        dv2 = vi2 - V2{q.v[0], q.v[1]};
+        dx[0] = dx2[0]; dx[1] = dx2[1]; dx[2] = xi[2] - q.x[2];
+        dv[0] = dv2[0]; dv[1] = dv2[1]; dv[2] = vi[2] - q.v[2];
+        r2 = 0.0 + dx2[0] * dx2[0] + dx2[1] * dx2[1] + dx[2] * dx[2];
+        vr = 0.0 + dv2[0] * dx2[0] + dv2[1] * dx2[1] + dv[2] * dx[2];
+      } else {
+        dx = xi - q.x;
+        r2 = norm2(dx);
+        dv = vi - q.v;
+        vr = dot(dv, dx);
+      }
       // Monaghan (1992) viscosity, on approach only.
       double visc = 0.0;
       if (vr < 0.0) {
+        const double hij = 0.5 * (hi + q.h);
         const double mu = hij * vr / (r2 + 0.01 * hij * hij);
         const double cij = 0.5 * (ci + q.c);
         const double etaij = 0.5 * (eti + q.eta);
@@ -478,20 +619,35 @@ void SphSystem<D>::internal_forces(double time) {
       // Momentum in the (sigma_i + sigma_j) / (rho_i rho_j) form (Monaghan 1992 Eq. 3.4 family)
       // with corrected gradients: exactly conservative with the sigma:D energy, and free of the
       // spurious force a uniform pressure feels across a density jump in the seed Eq. 6 form.
-      const double w_ij = sq ? 1.0 : ieti / q.eta;
-      const MatD& Aj = A[j];
+      const double w_ij = sq ? 1.0 : ieti * q.ieta;
+      const MatD& Aj = q.A;
       const double mj = q.m;
       Vec<D> g;
-      for (int a = 0; a < D; ++a) {
-        double sa = -visc * dx[a];
-        for (int b = 0; b < D; ++b) sa += w_ij * (Ai[a * D + b] + Aj[a * D + b]) * dx[b];
-        g[a] = sa;
+      if constexpr (D == 2) {
+        V2 g2 = -visc * dx2;
+        g2 += (w_ij * (V2{Ai[0], Ai[1]} + V2{Aj[0], Aj[1]})) * dx2[0];
+        g2 += (w_ij * (V2{Ai[2], Ai[3]} + V2{Aj[2], Aj[3]})) * dx2[1];
+        g[0] = g2[0]; g[1] = g2[1];
+      } else if constexpr (D == 3) {
+        V2 g01 = -visc * dx2;
+        double gz = -visc * dx[2];
+        for (int b = 0; b < 3; ++b) {
+          g01 += (w_ij * (V2{Ai[3 * b], Ai[3 * b + 1]} + V2{Aj[3 * b], Aj[3 * b + 1]})) * dx[b];
+          gz += w_ij * (Ai[3 * b + 2] + Aj[3 * b + 2]) * dx[b];
+        }
+        g[0] = g01[0]; g[1] = g01[1]; g[2] = gz;
+      } else {
+        for (int a = 0; a < D; ++a) g[a] = -visc * dx[a];
+        for (int b = 0; b < D; ++b)
+          for (int a = 0; a < D; ++a) g[a] += w_ij * (Ai[b * D + a] + Aj[b * D + a]) * dx[b];
       }
-      if (use_as && (as_on_[i] | as_on_[j])) {
+      if (as_i || (use_as && as_on_[j])) {
         // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
+        const double r = std::sqrt(r2);
+        const double hinv = 2.0 / (hi + q.h);
         const double fij = kernel_.shape(r * hinv) * inv_shape_dp;
         const double fn = as_n == 4.0 ? (fij * fij) * (fij * fij) : std::pow(fij, as_n);
-        const Sym3 Ras = (fn * ieti / q.eta) * (art_stress_[i] + art_stress_[j]);
+        const Sym3 Ras = (fn * ieti * q.ieta) * (art_stress_[i] + art_stress_[j]);
         double as_work = 0.0;
         for (int a = 0; a < D; ++a) {
           double sa = 0.0;
@@ -502,10 +658,14 @@ void SphSystem<D>::internal_forces(double time) {
         de -= 0.5 * mj * f * as_work;  // its pair work, shared half and half: energy stays exact
       }
       const double mf = mj * f;
-      for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
+      if constexpr (D == 2) acc2 += V2{g[0], g[1]} * mf;
+      else if constexpr (D == 3) { acc2 += V2{g[0], g[1]} * mf; acc_z += g[2] * mf; }
+      else for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
       // Viscous heating (the dissipative part of the pair work).
       if (visc != 0.0) de += 0.5 * mf * visc * vr;
     }
+    if constexpr (D == 2) { acc[0] = acc2[0]; acc[1] = acc2[1]; }
+    if constexpr (D == 3) { acc[0] = acc2[0]; acc[1] = acc2[1]; acc[2] = acc_z; }
     // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.
     const double rho_w = axi ? eti / std::abs(xi[0]) : eti;
     if (axi && !eroded_i) {
