@@ -29,11 +29,13 @@
 //   stiffness = 1.0e15        optional, K in Pa/m^D (default: k rho0 c0^2 / (n V0))
 //   stiffness_factor = 1.0    optional, k of the default
 //   exponent = 4              optional, n >= 2
-//   smoothing = "particle"     optional: W(r, h) with h = h0_i, the particle's ["particle"], or
-//                              "average": h = (h0_i + h_j) / 2 with h_j = h_factor times node j's
-//                              nearest-node distance, the node as a "background particle" of
-//                              its own smoothing length (seed Eq. 14: "the average value of the
-//                              smoothing length"); the reach and the stand-off shrink with h
+//   smoothing = "average"      optional: W(r, h) with h = (h0_i + h_j) / 2, h_j = h_factor times
+//                              node j's nearest-node distance: the node as a "background
+//                              particle" with its own smoothing length (seed Eq. 14: "the
+//                              average value of the smoothing length") [default]; or
+//                              "particle": h = h0_i. With nodes at half the particle spacing the
+//                              particles stand 0.86 spacings off the surface instead of 1.38
+//                              (2D ogive at 600 m/s), and the Forrestal depth grows accordingly.
 // Planar 2D and 3D only (not axisymmetric, not 1D).
 #include <string>
 #include <vector>
@@ -53,7 +55,7 @@ class ContactPotential final : public Interaction<D> {
     double stiffness = -1.0;        // K, Pa/m^D; < 0: default
     double stiffness_factor = 1.0;  // k
     double exponent = 4.0;          // n
-    bool average_smoothing = false; // smoothing = "average"
+    bool average_smoothing = true;  // smoothing = "average" (false: "particle")
     SourceLoc where;
   };
   /// nodes: the node store of the Lagrange body; node_ids: the nodes of it that take part;
