@@ -142,10 +142,10 @@ TEST(ContactOgive, AverageSmoothingHoldsAt600MetresPerSecondWithLessStandOff) {
   EXPECT_LT(run_2d("average"), 1.0);
 }
 
-// Coarse 3D quarter model (two symmetry planes x = 0, z = 0; ogive held on the axis), run by hand:
-//   build/tests/coupling_ogive_test --gtest_also_run_disabled_tests --gtest_filter='*Quarter*'
+// Coarse 3D quarter model (two symmetry planes x = 0, z = 0; ogive held on the axis): 14 s since
+// the pair loops were tuned and the contact threaded (it was 133 s and ran by hand only).
 // Checks the same as the 2D test, with the axial (y) momentum (the planes take x and z).
-TEST(ContactOgive, DISABLED_QuarterModel3DAt600MetresPerSecond) {
+TEST(ContactOgive, QuarterModel3DAt600MetresPerSecond) {
   const double dp = 0.006, t_end = 1.2e-4;
   const std::string text = R"(
 [run]
