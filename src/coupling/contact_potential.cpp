@@ -47,7 +47,8 @@ void ContactPotential<D>::setup(Simulation<D>& sim) {
     if (!(K_ > 0.0)) throw InputError(opt_.where, "stiffness", "the default contact stiffness is 0 (SPH body with zero sound speed): give stiffness = K");
     cell_ = Kernel<D>::kSupport * h0max_;
     // Node smoothing lengths for smoothing = "average": h_factor times the nearest-node
-    // distance (brute force once at set-up over a sort along x, O(N log N) in practice).
+    // distance, capped at h0max, so only neighbours closer than h0max matter: a sweep along x
+    // over the nodes sorted by x stops there (once at set-up).
     hn_.assign(ids_.size(), h0max_);
     if (opt_.average_smoothing && ids_.size() > 1) {
       const auto& X = nodes_->x;
@@ -59,7 +60,7 @@ void ContactPotential<D>::setup(Simulation<D>& sim) {
         for (size_t w = u + 1; w < order.size(); ++w) {
           const Vec<D>& a = X[ids_[order[u]]];
           const Vec<D>& b = X[ids_[order[w]]];
-          if (b[0] - a[0] >= std::max(best[order[u]], 0.0) && b[0] - a[0] >= h0max_) break;
+          if (b[0] - a[0] >= h0max_) break;
           const double d = norm(a - b);
           if (d <= 0.0) continue;
           best[order[u]] = std::min(best[order[u]], d);
