@@ -12,6 +12,7 @@
 #include "app/progress.hpp"
 #include "bastion_version.hpp"
 #include "core/error.hpp"
+#include "io/rigid_history.hpp"
 #include "io/run_output.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
@@ -37,6 +38,7 @@ int run_dim(const Params& root, const RunArgs& args) {
       listing.line(fmt::format("charge {}: {} particles, mass {:.6e} realised, {:.6e} requested ({:+.2f}%, lattice)",
                                b.name, b.particles, b.mass, b.requested_mass,
                                100.0 * (b.mass / b.requested_mass - 1.0)));
+  for (const auto& line : describe_rigid_bodies(sim)) listing.line(line);
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   RunOutput<D> out(args.out_dir, model, listing);
@@ -119,6 +121,8 @@ int check_dim(const Params& root, const std::string& path) {
   }
   if (model.fe)
     fmt::print("FE nodes: {}, FE elements: {}\n", model.fe->nodes.size(), elements);
+  for (const auto& line : describe_rigid_bodies(sim)) fmt::print("  {}\n", line);
+  for (const auto* rb : rigid_bodies_of(sim)) mass += rb->mass();
   fmt::print("particles: {}\ntotal mass: {:.6e} {}\n", n, mass, mass_unit);
   fmt::print("initial stable time step: {:.6e} s, controlled by {}\n", sim.dt, sim.limit.what);
   fmt::print("estimated cycles to end_time {:.4e} s: {:.0f}\n", sim.run.end_time, sim.run.end_time / sim.dt);

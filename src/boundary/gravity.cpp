@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fem/fe_body.hpp"
+#include "fem/rigid_body.hpp"
 
 namespace bastion {
 
@@ -31,11 +32,15 @@ void Gravity<D>::forces(Simulation<D>& sim, double time) {
     for (size_t i = 0; i < n; ++i)
       p.a[i] += g_;  // eroded particles too: they fly on under gravity (its work counts them)
   }
-  for (auto& b : sim.other_bodies)
-    if (auto* fe = dynamic_cast<FeBody<D>*>(b.get())) {
-      auto& nd = fe->nodes;
-      for (size_t k = 0; k < nd.size(); ++k) nd.f[k] += nd.m[k] * g_;
-    }
+  // FE nodes and rigid bodies' nodes: m g into the node forces (a rigid body sums them into
+  // its force and torque, so it falls with g and turns if its lumped masses are off-centre).
+  auto load = [&](FeNodes<D>& nd) {
+    for (size_t k = 0; k < nd.size(); ++k) nd.f[k] += nd.m[k] * g_;
+  };
+  for (auto& b : sim.other_bodies) {
+    if (auto* fe = dynamic_cast<FeBody<D>*>(b.get())) load(fe->nodes);
+    else if (auto* rb = dynamic_cast<RigidBody<D>*>(b.get())) load(rb->nodes);
+  }
 }
 
 template <int D>
@@ -46,13 +51,15 @@ double Gravity<D>::current_work(const Simulation<D>& sim) const {
     for (size_t i = 0; i < p.n_real; ++i)
       if (p.id[i] < x0_.size()) w += p.m[i] * dot(g_, p.x[i] - x0_[p.id[i]]);
   }
-  for (const auto& b : sim.other_bodies)
-    if (const auto* fe = dynamic_cast<const FeBody<D>*>(b.get())) {
-      const auto& nd = fe->nodes;
-      double wf = 0.0;
-      for (size_t k = 0; k < nd.size(); ++k) wf += nd.m[k] * dot(g_, nd.x[k] - nd.x0[k]);
-      w += wf * fe->ring_factor();
-    }
+  auto work = [&](const FeNodes<D>& nd) {
+    double wf = 0.0;
+    for (size_t k = 0; k < nd.size(); ++k) wf += nd.m[k] * dot(g_, nd.x[k] - nd.x0[k]);
+    return wf;
+  };
+  for (const auto& b : sim.other_bodies) {
+    if (const auto* fe = dynamic_cast<const FeBody<D>*>(b.get())) w += work(fe->nodes) * fe->ring_factor();
+    else if (const auto* rb = dynamic_cast<const RigidBody<D>*>(b.get())) w += work(rb->nodes) * rb->ring_factor();
+  }
   return w;
 }
 

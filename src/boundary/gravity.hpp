@@ -2,7 +2,7 @@
 // Gravity (an Interaction) and the geostatic initial stress of buried cases.
 //
 // Gravity adds g to the acceleration of every SPH particle and m g to the force of every FE
-// node (before the FE a = f / m), after the internal forces. Its work, W = sum_i m_i g . (x_i -
+// node (before the FE a = f / m) and every rigid body's node, after the internal forces. Its work, W = sum_i m_i g . (x_i -
 // x_i(0)), is reported as external work, so the energy balance E - E0 - W stays closed.
 //
 // Geostatic stress (a body at rest under gravity, lateral strain prevented): at depth

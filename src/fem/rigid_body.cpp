@@ -347,9 +347,7 @@ void RigidBody<D>::finish_forces(double) {
   if (opt_.translation_only) torque_ = Vec<3>{};
   if (D == 2) torque_[0] = torque_[1] = 0.0;
   // Node accelerations of the rigid motion: A + alpha x r + w x (w x r), Euler's equations for alpha.
-  Vec<D> A = force_ * (1.0 / mass_);
-  for (int k = 0; k < D; ++k)
-    if (opt_.fixed_axes[k]) A[k] = 0.0;
+  const Vec<D> A = acceleration();
   const auto R = rotation();
   Vec<3> alpha{};
   if (!opt_.translation_only) {
@@ -365,6 +363,14 @@ void RigidBody<D>::finish_forces(double) {
     const Vec<3> r = lift<D>(nodes.x[i] - xc_);
     nodes.a[i] = A + drop<D>(cross3(alpha, r) + cross3(w, cross3(w, r)));
   }
+}
+
+template <int D>
+Vec<D> RigidBody<D>::acceleration() const {
+  Vec<D> A = force_ * (1.0 / mass_);
+  for (int k = 0; k < D; ++k)
+    if (opt_.fixed_axes[k]) A[k] = 0.0;
+  return A;
 }
 
 template <int D>
@@ -450,6 +456,7 @@ size_t add_rigid_bodies(const Params& root, Simulation<D>& sim,
     std::unique_ptr<RigidBody<D>> rb;
     try {
       if (t.has("points")) {
+        if (t.has("mass")) t.fail("mass", "found mass with points, expected it only for a meshed rigid body (each point carries its mass)");
         std::vector<Vec<D>> x;
         std::vector<double> m;
         for (const auto& r : t.rows("points", D + 1)) {
@@ -476,6 +483,11 @@ size_t add_rigid_bodies(const Params& root, Simulation<D>& sim,
         MeshInput<D> in = mesh_from_params<D>(t.table("mesh"), name);
         std::vector<double> dens(in.mesh.part_names.size(), rho);
         rb = std::make_unique<RigidBody<D>>(name, in.mesh, dens, opt);
+        if (t.has("mass")) {  // the outline's density scaled to the given mass (a casing, a hollow round)
+          const double target = t.positive("mass");
+          for (auto& d : dens) d *= target / rb->mass();
+          rb = std::make_unique<RigidBody<D>>(name, in.mesh, dens, opt);
+        }
       }
     } catch (const std::invalid_argument& e) {
       t.fail(t.has("points") ? "points" : "mesh", e.what());

@@ -25,7 +25,10 @@
 // Scenario ([[rigid_bodies]] tables, model/build.cpp):
 //   name = "projectile"
 //   mesh = { type = "block", ... } | { type = "gmsh", file = "p.msh" }   (geometry/mesh_input.hpp)
-//     with material = "steel" (its reference density) or density = 7850.0 (kg/m3), or
+//     with material = "steel" (its reference density) or density = 7850.0 (kg/m3), and
+//     optionally mass = 532.5 (kg; kg/m planar 2D; whole ring axisymmetric: the mesh's mass,
+//     so a quarter model gives a quarter): the density is scaled uniformly to give it (a
+//     projectile whose outline is known but which is hollow or carries a charge), or
 //   points = [[x, y, (z,) m], ...]        point masses (kg; kg/m planar 2D)
 //   velocity = [vx, vy(, vz)]             m/s, of the centre
 //   angular_velocity = w (2D, rad/s about z) | [wx, wy, wz] (3D, world frame)
@@ -83,6 +86,8 @@ class RigidBody final : public Body<D> {
   FeNodes<D> nodes;  // interactions add forces into nodes.f
 
   double mass() const { return mass_ * ring(); }           // kg (kg/m planar 2D), whole body
+  /// Whole body per nodes' units: 2 pi axisymmetric (per-radian nodes), else 1.
+  double ring_factor() const { return ring(); }
   const Vec<D>& center() const { return xc_; }
   const Vec<D>& velocity() const { return vc_; }
   /// Principal moments of inertia about the centre (kg m2; 2D: {0, 0, J_zz}), per the
@@ -95,6 +100,8 @@ class RigidBody final : public Body<D> {
   /// Angular momentum about the origin in the world frame (kg m2/s), whole body.
   Vec<3> angular_momentum() const;
   const Vec<D>& force() const { return force_; }   // last summed (nodes' units)
+  /// Acceleration of the centre from the last summed force (m/s2), held axes zeroed.
+  Vec<D> acceleration() const;
   const Vec<3>& torque() const { return torque_; }
   /// Rotation body -> world as a unit quaternion (w, x, y, z).
   const std::array<double, 4>& orientation() const { return q_; }

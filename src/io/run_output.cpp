@@ -32,7 +32,7 @@ void Listing::file_only(const std::string& text) {
 
 template <int D>
 RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listing)
-    : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd") {
+    : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd"), rigid_(dir, *model.sim) {
   glstat_ = std::fopen((dir_ + "/glstat.csv").c_str(), "w");
   if (!glstat_) throw std::runtime_error("cannot write " + dir_ + "/glstat.csv");
   std::fprintf(glstat_,
@@ -177,6 +177,7 @@ void RunOutput<D>::write_history() {
                sim.time, sim.dt, sim.cycle, e.kinetic, e.internal, e.hourglass, e.eroded, e.contact, e.external_work,
                e.total(), sim.energy_error(), m3[0], m3[1], m3[2], who.c_str());
   std::fflush(glstat_);
+  rigid_.write_row();
   if constexpr (D >= 2) {
     if (matsum_) matsum_->row(matsum_row(*model_.fe, sim.time));
     for (size_t g = 0; g < model_.fe_gauges.size(); ++g) {
@@ -247,6 +248,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
     elements += p.elements;
   }
   j["fe_parts"] = fe_parts;
+  j["rigid_bodies"] = rigid_.summary();
   j["elements"] = elements;
   if (wall_s > 0.0 && elements > 0) j["element_steps_per_second"] = static_cast<double>(elements) * sim.cycle / wall_s;
   const std::string tmp = dir_ + "/summary.json.tmp";

@@ -1,7 +1,7 @@
 #pragma once
 // Everything a run writes under --out DIR: result.pvd + one .vtp (particles, part 0) and one .vtu
 // (the FE body, part 1; fem/fe_output.hpp) per output time, glstat.csv, matsum.csv (FE parts),
-// gauge_<name>.csv, summary.json and listing.txt. Files are flushed as they grow and the .pvd
+// gauge_<name>.csv, rigid_<name>.csv, summary.json and listing.txt. Files are flushed as they grow and the .pvd
 // is rewritten atomically, so a run that dies leaves readable output up to its last good step.
 #include <chrono>
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "analysis/estimates.hpp"
 #include "io/csv_writer.hpp"
 #include "io/pvd.hpp"
+#include "io/rigid_history.hpp"
 #include "model/build.hpp"
 
 namespace bastion {
@@ -55,6 +56,7 @@ class RunOutput {
   std::FILE* glstat_ = nullptr;
   std::vector<io::CsvWriter> gauge_csv_;
   std::vector<io::CsvWriter> fe_gauge_csv_;
+  RigidHistory<D> rigid_;                  // rigid_<name>.csv and summary entries (io/rigid_history.hpp)
   std::unique_ptr<io::CsvWriter> matsum_;  // per FE part energies and momentum (fem/fe_output.hpp)
   std::vector<std::vector<double>> gauge_peak_;  // largest |value| per gauge and quantity
   std::vector<std::vector<double>> gauge_peak_time_;
