@@ -378,7 +378,7 @@ void RigidBody<D>::stable_dt(StepLimit& limit) const {
   const double w = norm(angular_velocity());
   if (w > 0.0 && !opt_.translation_only)
     limit.consider_lazy(opt_.max_rotation_step / w, [&] { return fmt::format("rigid body {} (rotation)", name_); });
-  if (std::isfinite(min_edge_) && min_edge_ > 0.0) {
+  if (opt_.travel_fraction > 0.0 && std::isfinite(min_edge_) && min_edge_ > 0.0) {
     double vmax = 0.0;
     for (const auto& v : nodes.v) vmax = std::max(vmax, norm(v));
     if (vmax > 0.0)
@@ -451,7 +451,7 @@ size_t add_rigid_bodies(const Params& root, Simulation<D>& sim,
       opt.fixed_axes[k] = true;
     }
     opt.max_rotation_step = t.number_in("max_rotation_step", opt.max_rotation_step, 1e-6, 1.0);
-    opt.travel_fraction = t.number_in("travel_fraction", opt.travel_fraction, 1e-3, 10.0);
+    opt.travel_fraction = t.number_in("travel_fraction", opt.travel_fraction, 0.0, 10.0);
     if (t.has("points") == t.has("mesh")) t.fail("mesh", "expected one of mesh = { ... } or points = [[x, y, (z,) m], ...]");
     std::unique_ptr<RigidBody<D>> rb;
     try {

@@ -34,8 +34,13 @@
 //   angular_velocity = w (2D, rad/s about z) | [wx, wy, wz] (3D, world frame)
 //   translation_only = false              hold the orientation
 //   fixed_axes = "..."                    any of "x", "y", "z": hold the centre along these axes
-//   max_rotation_step = 0.05              rad per step (time-step limit), travel_fraction = 0.5
-//                                         (largest node travel per step / smallest element edge)
+//   max_rotation_step = 0.05              rad per step (time-step limit)
+//   travel_fraction = 0                   largest node travel per step / smallest element edge;
+//                                         0 (default): no travel limit. A rigid body does not
+//                                         deform, so its own edges set no step; the contact's
+//                                         stiffness and the SPH CFL bound the step where it meets
+//                                         particles (an ogive's crowded tip edges had set a step
+//                                         7x below the SPH one in the dam-head case).
 #include <array>
 #include <map>
 #include <memory>
@@ -57,7 +62,7 @@ struct RigidBodyOptions {
   std::array<bool, 3> fixed_axes{false, false, false};  // hold the centre along x, y, z
   bool axisymmetric = false;        // 2D only: translation along y only, per-radian masses
   double max_rotation_step = 0.05;  // rad
-  double travel_fraction = 0.5;     // node travel per step / smallest element edge
+  double travel_fraction = 0.0;     // node travel per step / smallest element edge (0: no limit)
 };
 
 template <int D>

@@ -76,8 +76,9 @@ void Simulation<D>::compute_dt() {
   StepLimit lim;
   for (auto* b : bodies()) b->stable_dt(lim);
   for (const auto& i : interactions) i->stable_dt(*this, lim);
-  if (!std::isfinite(lim.dt)) throw NumericalError("time step", time, "no body or interaction limits the time step");
   if (run.dt_max > 0.0 && run.dt_max < lim.dt) lim = StepLimit{run.dt_max, "dt_max"};
+  if (!std::isfinite(lim.dt))
+    throw NumericalError("time step", time, "no body or interaction limits the time step (set [run] max_time_step)");
   if (lim.dt < run.dt_min)
     throw NumericalError(lim.what, time,
                          fmt::format("time step collapsed: stable dt {:.4e} s < min_time_step {:.4e} s", lim.dt,
