@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "output folder (default results/<scenario name>)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+  run_cmd->add_option("--restart", run.restart,
+                      "continue the run from a checkpoint of this scenario (DIR/checkpoint.bcp); the output folder "
+                      "continues where the checkpoint was written")
+      ->check(CLI::ExistingFile);
 
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "read and check a scenario, run zero cycles, print mass and time step");

@@ -8,10 +8,14 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "app/progress.hpp"
+#include "app/run_state.hpp"
+#include "app/stop_signals.hpp"
 #include "bastion_version.hpp"
 #include "core/error.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
@@ -24,9 +28,30 @@ template <int D>
 int run_dim(const Params& root, const RunArgs& args) {
   Model<D> model = build_model<D>(root);  // all input errors surface here, before any output
   auto& sim = *model.sim;
+  const uint64_t hash = file_hash(args.scenario);
+  const bool resuming = !args.restart.empty();
+  LoopState loop = initial_loop(sim.run);
+  // A restart reads and checks the whole checkpoint and loads the model's state before the
+  // output folder is touched: a refused file (exit 2) leaves every file as it was.
+  std::optional<CheckpointFile> ckpt;
+  std::optional<CheckpointReader> reader;
+  if (resuming) {
+    ckpt = read_checkpoint(args.restart, D, hash, args.scenario);
+    sim.initialize();
+    reader.emplace(*ckpt);
+    try {
+      visit_model_state(*reader, model, loop);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError(SourceLoc{args.restart}, "", std::string("checkpoint refused: ") + e.what());
+    }
+  }
   std::filesystem::create_directories(args.out_dir);
-  Listing listing(args.out_dir + "/listing.txt");
+  Listing listing(args.out_dir + "/listing.txt", resuming);
   listing.line(fmt::format("bastion {} run {}", BASTION_VERSION, args.scenario));
+  if (resuming)
+    listing.line(fmt::format("restart from {} at t = {:.6e} s, cycle {}", args.restart, sim.time, sim.cycle));
   size_t fe_elements = 0;
   for (const auto& p : model.fe_parts) fe_elements += p.elements;
   listing.line(fmt::format("dimension {}{}, {} particles, {} FE elements, {} thread(s)", D,
@@ -39,43 +64,83 @@ int run_dim(const Params& root, const RunArgs& args) {
                                100.0 * (b.mass / b.requested_mass - 1.0)));
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  RunOutput<D> out(args.out_dir, model, listing);
+  RunOutput<D> out(args.out_dir, model, listing, resuming);
+  if (resuming) {
+    out.visit_state(*reader);
+    if (!reader->at_end())
+      throw InputError(SourceLoc{args.restart}, "", "checkpoint refused: records left over (another model?)");
+  }
   out.set_estimates(scenario_estimates<D>(root, model));
+  const std::string ckpt_path = args.out_dir + "/checkpoint.bcp";
+  // The checkpoint: model state, loop schedule, then the output folder's counters.
+  auto save = [&](const std::string& path) {
+    CheckpointWriter w;
+    visit_model_state(w, model, loop);
+    out.visit_state(w);
+    write_checkpoint(path, D, hash, w.payload());
+  };
+  install_stop_signals();
   try {
-    sim.initialize();
-    out.write_history();
-    out.write_fields();
+    if (!resuming) {
+      sim.initialize();
+      out.write_history();
+      out.write_fields();
+    }
     Progress progress(sim.run.end_time, args.quiet);
     const double eps_t = 1e-12 * sim.run.end_time;
-    double next_field = sim.run.output_interval > 0 ? sim.run.output_interval : sim.run.end_time;
-    double next_hist = sim.run.history_interval;
-    bool warned = false;
+    bool hist_now = true, fields_now = true;  // this state's rows / fields are written
     while (sim.time < sim.run.end_time - eps_t) {
+      if (const int sig = stop_signal()) {  // SIGINT / SIGTERM: last output, checkpoint, stop
+        progress.finish();
+        // The checkpoint first: a restart from it cuts the rows written below and writes the
+        // frame again at its regular time, so its folder ends as the run straight through.
+        if (sim.run.checkpoint) save(ckpt_path);
+        if (!hist_now) out.write_history();
+        if (!fields_now) out.write_fields();
+        const std::string msg = fmt::format("interrupted by {} at t = {:.6e} s, cycle {}", signal_name(sig), sim.time,
+                                            sim.cycle);
+        out.write_summary(false, msg, wall());
+        if (sim.run.checkpoint)
+          listing.line(fmt::format("checkpoint {} (continue: bastion run {} --restart {})", ckpt_path, args.scenario,
+                                   ckpt_path));
+        listing.line("ERROR TERMINATION: " + msg);
+        return 128 + sig;
+      }
       if (sim.run.max_cycles > 0 && sim.cycle >= sim.run.max_cycles) {
         listing.line(fmt::format("stopped at the cycle limit max_cycles = {}", sim.run.max_cycles));
         break;
       }
       sim.step();
-      const bool hist_due = sim.time >= next_hist - eps_t;
-      const bool field_due = sim.time >= next_field - eps_t;
+      const bool hist_due = sim.time >= loop.next_hist - eps_t;
+      const bool field_due = sim.time >= loop.next_field - eps_t;
+      hist_now = hist_due || field_due;
+      fields_now = field_due;
       if (hist_due || field_due) {
         out.write_history();
-        while (next_hist <= sim.time + eps_t) next_hist += std::max(sim.run.history_interval, eps_t);
+        while (loop.next_hist <= sim.time + eps_t) loop.next_hist += std::max(sim.run.history_interval, eps_t);
       }
       if (field_due) {
         out.write_fields();
-        while (next_field <= sim.time + eps_t) next_field += sim.run.output_interval > 0 ? sim.run.output_interval : sim.run.end_time;
+        while (loop.next_field <= sim.time + eps_t)
+          loop.next_field += sim.run.output_interval > 0 ? sim.run.output_interval : sim.run.end_time;
       }
       const double err = hist_due ? sim.energy_error() : 0.0;
-      if (hist_due && !warned && std::abs(err) > sim.run.energy_warning) {
+      if (hist_due && !loop.warned && std::abs(err) > sim.run.energy_warning) {
         listing.line(fmt::format("\nwarning: relative energy error {:.3e} exceeds {:.3e} at t = {:.6e} s", err,
                                  sim.run.energy_warning, sim.time));
-        warned = true;
+        loop.warned = true;
+      }
+      // Interval checkpoints (the schedule advances first, so a restart continues it unchanged).
+      if (sim.run.checkpoint && sim.run.checkpoint_interval > 0 && sim.time >= loop.next_checkpoint - eps_t &&
+          sim.time < sim.run.end_time - eps_t) {
+        while (loop.next_checkpoint <= sim.time + eps_t) loop.next_checkpoint += sim.run.checkpoint_interval;
+        save(ckpt_path);
       }
       progress.update(sim.time, sim.dt, sim.cycle, err);
     }
     progress.finish();
     out.write_history();
+    if (sim.run.checkpoint) save(ckpt_path);
     const double w = wall();
     out.write_summary(true, "", w);
     listing.line(fmt::format("{} cycles, t = {:.6e} s, wall {:.2f} s, energy error {:+.3e}", sim.cycle, sim.time, w,
@@ -87,6 +152,15 @@ int run_dim(const Params& root, const RunArgs& args) {
     fmt::print("\n");
     listing.line(fmt::format("error: {}", e.what()));
     out.write_summary(false, e.what(), wall());
+    if (sim.run.checkpoint) {  // the state at the stop, for inspection or a changed start_from
+      const std::string path = args.out_dir + "/checkpoint_error.bcp";
+      try {
+        save(path);
+        listing.line(fmt::format("state at the stop: {} (the last good state is in {})", path, ckpt_path));
+      } catch (const std::exception& w) {
+        listing.line(fmt::format("could not write {}: {}", path, w.what()));
+      }
+    }
     listing.line(fmt::format("ERROR TERMINATION: {}", e.what()));
     return 3;
   }

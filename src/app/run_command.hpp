@@ -9,9 +9,12 @@ struct RunArgs {
   std::string out_dir;  // default: results/<scenario stem>
   int threads = 0;      // 0 = OpenMP default
   bool quiet = false;
+  std::string restart;  // checkpoint to continue from (same scenario), empty: start at t = 0
 };
 
-/// Exit codes: 0 normal, 2 bad input (nothing written), 3 numerical failure, 1 other error.
+/// Exit codes: 0 normal, 2 bad input or a refused checkpoint (nothing written), 3 numerical
+/// failure, 128 + signal number when SIGINT / SIGTERM stopped the run (after a checkpoint), 1
+/// other error.
 int run_scenario(const RunArgs& args);
 int check_scenario(const std::string& scenario);
 int estimate_scenario(const std::string& scenario);

@@ -29,6 +29,7 @@ class FixedBoundary final : public Interaction<D> {
   std::string name() const override { return name_; }
   void setup(Simulation<D>& sim) override;
   void constrain(Simulation<D>& sim, double time) override;
+  void visit_state(StateVisitor&) override {}  // no state beyond the scenario
   const std::vector<int>& node_ids() const { return ids_; }
   uint8_t dofs() const { return dofs_; }
 

@@ -50,6 +50,7 @@ class Gravity final : public Interaction<D> {
   void setup(Simulation<D>& sim) override;
   void forces(Simulation<D>& sim, double time) override;
   void end_step(Simulation<D>& sim, double dt) override;
+  void visit_state(StateVisitor& v) override;  // boundary_state.cpp
   EnergyReport energy() const override {
     EnergyReport e;
     e.external_work = work_;

@@ -11,6 +11,7 @@
 
 #include "core/vec.hpp"
 #include "fem/fe_nodes.hpp"
+#include "solver/state_visitor.hpp"
 
 namespace bastion {
 
@@ -57,6 +58,11 @@ class NodalWork {
     }
     work_ += 0.25 * dt * w;
     stepped_ = false;
+  }
+  void visit_state(StateVisitor& v) {
+    v.array("work.f_prev", f_prev_); v.array("work.f_cur", f_cur_); v.array("work.v_prev", v_prev_);
+    v.array("work.v_half", v_half_); v.value("work.work", work_); v.value("work.primed", primed_);
+    v.value("work.stepped", stepped_);
   }
   double work() const { return work_; }  // J in the nodes' units (per metre planar, per radian axisymmetric)
 

@@ -32,6 +32,7 @@ class PrescribedVelocity final : public Interaction<D> {
   void setup(Simulation<D>& sim) override;
   void constrain(Simulation<D>& sim, double time) override;
   void end_step(Simulation<D>& sim, double dt) override;
+  void visit_state(StateVisitor& v) override;  // boundary_state.cpp
   EnergyReport energy() const override;
   const TimeCurve& curve() const { return curve_; }
 

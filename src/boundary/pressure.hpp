@@ -30,6 +30,7 @@ class PressureBoundary final : public Interaction<D> {
   std::string name() const override { return name_; }
   void forces(Simulation<D>& sim, double time) override;
   void end_step(Simulation<D>& sim, double dt) override;
+  void visit_state(StateVisitor& v) override;  // boundary_state.cpp
   EnergyReport energy() const override;
   /// Nodes and the forces applied at the last forces() call (same order).
   const std::vector<int>& node_ids() const { return idx_.nodes; }

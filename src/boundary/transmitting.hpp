@@ -56,6 +56,7 @@ class TransmittingBoundary final : public Interaction<D> {
   void forces(Simulation<D>& sim, double time) override;
   void constrain(Simulation<D>& sim, double time) override;
   void end_step(Simulation<D>& sim, double dt) override;
+  void visit_state(StateVisitor& v) override;  // boundary_state.cpp
   EnergyReport energy() const override;
   const TransmittingOptions& options() const { return opt_; }
   const std::vector<int>& node_ids() const { return idx_.nodes; }

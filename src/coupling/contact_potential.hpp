@@ -66,6 +66,7 @@ class ContactPotential final : public Interaction<D> {
   void forces(Simulation<D>& sim, double time) override;
   void stable_dt(const Simulation<D>& sim, StepLimit& limit) const override;
   EnergyReport energy() const override;
+  void visit_state(StateVisitor& v) override;  // coupling_state.cpp
 
   double stiffness() const { return K_; }
   size_t pairs() const { return pairs_; }

@@ -103,6 +103,7 @@ class TiedInterface final : public Interaction<D> {
   void forces(Simulation<D>& sim, double time) override;
   void constrain(Simulation<D>& sim, double time) override;
   void end_step(Simulation<D>& sim, double dt) override;
+  void visit_state(StateVisitor& v) override;  // coupling_state.cpp
   EnergyReport energy() const override {
     EnergyReport e;
     e.external_work = work_;

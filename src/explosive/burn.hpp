@@ -111,6 +111,7 @@ class ProgrammedBurn final : public Interaction<D> {
                  double det_velocity, double burn_width, bool volume_burn, double rho0, double v_cj);
   std::string name() const override { return "programmed burn " + owner_; }
   void prepare(Simulation<D>& sim, double time) override;
+  void visit_state(StateVisitor&) override {}  // lighting times come from the scenario; burn state is pt.burn
   /// Lighting time of particle id, or +inf when it is not this burn's.
   double lighting_time(uint32_t id) const {
     return id < tl_.size() ? tl_[id] : std::numeric_limits<double>::infinity();

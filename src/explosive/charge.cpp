@@ -127,7 +127,8 @@ double lattice_mass(const std::vector<Vec<D>>& x, double dx, double rho, bool ax
 }
 
 template <int D>
-ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& hosts, bool axisymmetric) {
+ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& hosts, bool axisymmetric,
+                        const std::array<double, D>* align, const std::array<bool, D>* aligned) {
   const Params& t = *ch.table;
   ChargeCut<D> cut;
   size_t taken = 0, best = 0;
@@ -159,8 +160,8 @@ ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& ho
                                  ch.name, ch.description));
   if (ch.spacing > 0.0) {
     cut.dx = ch.spacing;
-    cut.x = axisymmetric ? fill_lattice<D>(FromAxis<D>(*ch.shape, ch.spacing), ch.spacing)
-                         : fill_lattice<D>(*ch.shape, ch.spacing);
+    cut.x = axisymmetric ? fill_lattice<D>(FromAxis<D>(*ch.shape, ch.spacing), ch.spacing, align, aligned)
+                         : fill_lattice<D>(*ch.shape, ch.spacing, align, aligned);
     if (cut.x.empty())
       t.fail("spacing", fmt::format("charge \"{}\" ({}) holds no particle at spacing {} m: expected a smaller spacing",
                                     ch.name, ch.description, ch.spacing));
@@ -177,12 +178,35 @@ ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& ho
   return cut;
 }
 
+template <int D>
+double inside_fraction(const ChargeSpec<D>& ch, double dx, const std::vector<std::array<double, 3>>& planes,
+                       bool axisymmetric) {
+  if (planes.empty()) return 1.0;
+  Vec<D> lo, hi;
+  ch.shape->bounds(lo, hi);
+  double vol = 1.0;
+  for (int k = 0; k < D; ++k) vol *= std::max(hi[k] - lo[k], 1e-300);
+  const double fine = std::max(0.25 * dx, std::pow(vol / 1e6, 1.0 / D));
+  const auto pts = fill_lattice<D>(*ch.shape, fine);
+  double all = 0.0, in = 0.0;
+  for (const auto& x : pts) {
+    const double w = axisymmetric ? std::abs(x[0]) : 1.0;
+    all += w;
+    bool inside = true;
+    for (const auto& pl : planes) inside &= (x[static_cast<int>(pl[0])] - pl[1]) * pl[2] >= 0.0;
+    if (inside) in += w;
+  }
+  return all > 0.0 ? in / all : 1.0;
+}
+
 #define BASTION_CHARGE(D)                                                                                          \
   template struct ChargeSpec<D>;                                                                                   \
   template ChargeSpec<D> read_charge<D>(const Params&, size_t, const std::map<std::string, size_t>&,               \
                                         const std::vector<std::shared_ptr<const Material>>&, bool);                \
   template double lattice_mass<D>(const std::vector<Vec<D>>&, double, double, bool);                               \
-  template ChargeCut<D> cut_charge<D>(const ChargeSpec<D>&, std::vector<HostLattice<D>>&, bool);
+  template ChargeCut<D> cut_charge<D>(const ChargeSpec<D>&, std::vector<HostLattice<D>>&, bool,                 \
+                                      const std::array<double, D>*, const std::array<bool, D>*);                    \
+  template double inside_fraction<D>(const ChargeSpec<D>&, double, const std::vector<std::array<double, 3>>&, bool);
 BASTION_CHARGE(1)
 BASTION_CHARGE(2)
 BASTION_CHARGE(3)

@@ -21,6 +21,7 @@
 // 1D; cylinder of L = 2 R length_diameter: R = (V / (2 pi L/D))^(1/3) in 3D and axisymmetric,
 // a rectangle 2R x L with R = (V / (4 L/D))^(1/2) in planar 2D, an interval of length V in 1D.
 // Axisymmetric charges sit on the axis (center x = 0; cylinders along y).
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -72,8 +73,18 @@ struct ChargeCut {
 
 /// Take the charge's points out of the host lattices (InputError naming the charge when it
 /// covers no host particle, or hosts of different spacings without its own spacing).
+/// A charge with its own spacing fills its shape on a lattice aligned like the bodies' (align,
+/// aligned: fill_lattice), so a mirror plane through it cuts it between two rows.
 template <int D>
-ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& hosts, bool axisymmetric);
+ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& hosts, bool axisymmetric,
+                        const std::array<double, D>* align = nullptr, const std::array<bool, D>* aligned = nullptr);
+
+/// Fraction of the charge's shape volume on the material side of the mirror planes (axis,
+/// position, side: +1 keeps x[axis] >= position), sampled on a lattice 4x finer than `dx`
+/// (at most ~10^6 samples; axisymmetric: ring-weighted). 1 when no plane cuts it.
+template <int D>
+double inside_fraction(const ChargeSpec<D>& ch, double dx, const std::vector<std::array<double, 3>>& planes,
+                       bool axisymmetric);
 
 /// Mass of lattice points of spacing dx at density rho (axisymmetric: rings 2 pi r dx^2).
 template <int D>

@@ -120,6 +120,7 @@ class FeBody final : public Body<D> {
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;
+  void visit_state(StateVisitor& v) override;  // fe_body_state.cpp
 
   // ---- data (public, structure of arrays; boundaries act on nodes) -----------------------
   FeNodes<D> nodes;

@@ -79,6 +79,7 @@ class RigidBody final : public Body<D> {
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;
+  void visit_state(StateVisitor& v) override;  // rigid_body_state.cpp
 
   FeNodes<D> nodes;  // interactions add forces into nodes.f
 

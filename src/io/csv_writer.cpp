@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <unistd.h>
+
 #include "bastion_version.hpp"
 
 namespace bastion::io {
@@ -29,6 +31,24 @@ CsvWriter::CsvWriter(const std::string& path, const std::string& title, const st
     throw;
   }
 }
+
+CsvWriter::CsvWriter(const std::string& path, std::size_t columns, long bytes, std::size_t rows)
+    : path_(path), columns_(columns), rows_(rows) {
+  file_ = std::fopen(path.c_str(), "r+");
+  if (!file_) throw std::runtime_error("cannot continue '" + path + "': " + std::strerror(errno));
+  if (std::fseek(file_, 0, SEEK_END) != 0 || std::ftell(file_) < bytes) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw std::runtime_error("cannot continue '" + path + "': shorter than the checkpoint recorded");
+  }
+  if (::ftruncate(::fileno(file_), bytes) != 0 || std::fseek(file_, bytes, SEEK_SET) != 0) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw std::runtime_error("cannot continue '" + path + "': " + std::strerror(errno));
+  }
+}
+
+long CsvWriter::bytes() const { return file_ ? std::ftell(file_) : 0; }
 
 CsvWriter::~CsvWriter() {
   if (file_) std::fclose(file_);

@@ -22,6 +22,10 @@ class CsvWriter {
   /// std::invalid_argument for no columns or a column name holding ',' or a newline.
   CsvWriter(const std::string& path, const std::string& title, const std::string& units,
             const std::vector<std::string>& columns);
+  /// Continues an existing file (restart): cuts it to `bytes` (what a checkpoint recorded, so
+  /// rows written after that checkpoint go) and appends from there. Throws std::runtime_error
+  /// if the file is missing or shorter.
+  CsvWriter(const std::string& path, std::size_t columns, long bytes, std::size_t rows);
   ~CsvWriter();
   CsvWriter(CsvWriter&& other) noexcept;
   CsvWriter& operator=(CsvWriter&& other) noexcept;
@@ -36,6 +40,8 @@ class CsvWriter {
   const std::string& path() const { return path_; }
   std::size_t columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
+  /// Bytes written so far (the file's length).
+  long bytes() const;
 
  private:
   void put(const std::string& text);

@@ -14,6 +14,16 @@ PvdCollection::PvdCollection(std::string pvd_path) : path_(std::move(pvd_path)) 
   write();
 }
 
+PvdCollection::PvdCollection(std::string pvd_path, bool write_now) : path_(std::move(pvd_path)) {
+  if (path_.empty()) throw std::invalid_argument("pvd: empty collection path");
+  if (write_now) write();
+}
+
+void PvdCollection::restore(std::vector<Entry> entries) {
+  entries_ = std::move(entries);
+  write();
+}
+
 void PvdCollection::add(double time, const std::string& relative_file, int part) {
   if (!std::isfinite(time))
     throw std::invalid_argument("pvd: " + path_ + ": time of '" + relative_file +

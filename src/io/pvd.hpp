@@ -28,6 +28,10 @@ class PvdCollection {
 
   /// Starts an empty collection and writes it (a valid .pvd listing no files).
   explicit PvdCollection(std::string pvd_path);
+  /// A collection that continues a run (restart): nothing is written until restore() or add().
+  PvdCollection(std::string pvd_path, bool write_now);
+  /// Replace the entries (those of a checkpoint) and rewrite the .pvd.
+  void restore(std::vector<Entry> entries);
 
   /// Appends one file at `time` (seconds) and rewrites the .pvd. `relative_file` is relative
   /// to the .pvd's directory. Throws std::invalid_argument for a non-finite time, an empty

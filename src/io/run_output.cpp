@@ -15,7 +15,7 @@
 
 namespace bastion {
 
-Listing::Listing(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {}
+Listing::Listing(const std::string& path, bool append) : f_(std::fopen(path.c_str(), append ? "a" : "w")) {}
 Listing::~Listing() {
   if (f_) std::fclose(f_);
 }
@@ -31,8 +31,18 @@ void Listing::file_only(const std::string& text) {
 }
 
 template <int D>
-RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listing)
-    : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd") {
+RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listing, bool resume)
+    : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd", !resume), resume_(resume) {
+  if (resume) {  // the files exist; visit_state() opens them at the checkpoint's lengths
+    for (const auto& g : model_.gauges) {
+      gauge_path_.push_back(dir_ + "/gauge_" + g.name() + ".csv");
+      gauge_peak_.emplace_back(gauge_quantities().size(), 0.0);
+      gauge_peak_time_.emplace_back(gauge_quantities().size(), 0.0);
+    }
+    if constexpr (D >= 2)
+      for (const auto& g : model_.fe_gauges) fe_gauge_path_.push_back(dir_ + "/gauge_" + g.name() + ".csv");
+    return;
+  }
   glstat_ = std::fopen((dir_ + "/glstat.csv").c_str(), "w");
   if (!glstat_) throw std::runtime_error("cannot write " + dir_ + "/glstat.csv");
   std::fprintf(glstat_,

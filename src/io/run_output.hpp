@@ -19,7 +19,8 @@ namespace bastion {
 /// Listing: messages to stdout and DIR/listing.txt.
 class Listing {
  public:
-  explicit Listing(const std::string& path);
+  /// append: continue the listing of a restarted run.
+  explicit Listing(const std::string& path, bool append = false);
   ~Listing();
   void line(const std::string& text);  // to both
   void file_only(const std::string& text);
@@ -31,7 +32,9 @@ class Listing {
 template <int D>
 class RunOutput {
  public:
-  RunOutput(const std::string& dir, Model<D>& model, Listing& listing);
+  /// resume: continue the files of an earlier run (restart); nothing is created or cut until
+  /// visit_state() loads the counters of a checkpoint.
+  RunOutput(const std::string& dir, Model<D>& model, Listing& listing, bool resume = false);
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -46,6 +49,10 @@ class RunOutput {
   /// summary.json; status "normal" or the error text.
   void write_summary(bool normal, const std::string& message, double wall_s);
   const std::string& dir() const { return dir_; }
+  /// Checkpoint state (solver/state_visitor.hpp): frame counter, .pvd entries, gauge peaks and
+  /// the length of every time-series file. Loading (resume mode) checks the files are there and
+  /// long enough, then cuts them to those lengths and appends from there (run_output_state.cpp).
+  void visit_state(StateVisitor& v);
 
  private:
   std::string dir_;
@@ -60,6 +67,8 @@ class RunOutput {
   std::vector<std::vector<double>> gauge_peak_time_;
   std::vector<EstimateLine> estimates_;
   int frames_ = 0;
+  bool resume_ = false;
+  std::vector<std::string> gauge_path_, fe_gauge_path_;  // resume: where the csv files are
 };
 
 }  // namespace bastion

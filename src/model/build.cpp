@@ -18,8 +18,10 @@
 #include "coupling/contacts.hpp"
 #include "coupling/ties.hpp"
 #include "fem/rigid_body.hpp"
+#include "geometry/mesh_input.hpp"
 #include "model/buffers.hpp"
 #include "model/build_fe.hpp"
+#include "model/start_from.hpp"
 
 namespace bastion {
 
@@ -40,6 +42,12 @@ RunControls read_run(const Params& r) {
   c.dt_growth = r.number_in("time_step_growth", 1.1, 1.0, 10.0);
   c.max_cycles = r.integer("max_cycles", 0, 0, std::numeric_limits<int>::max());
   c.energy_warning = r.number_in("energy_error_warning", 0.05, 0.0, kInf);
+  c.checkpoint = r.boolean("checkpoint", true);
+  c.checkpoint_interval = r.number_in("checkpoint_interval", 0.0, 0.0, kInf);
+  if (r.has("start_from")) {
+    c.start_from = scenario_relative_path(r, "start_from");
+    c.start_from_where = r.loc("start_from");
+  }
   return c;
 }
 
@@ -188,7 +196,7 @@ Model<D> build_model(const Params& scenario) {
       if (n == ch.name) charge_tables[c]->fail("name", fmt::format("found \"{}\", already a body name", ch.name));
     std::vector<HostLattice<D>> hosts;
     for (size_t k = 0; k < pending.size(); ++k) hosts.push_back({body_names[k], &pending[k].x, pending[k].dx, pending[k].v});
-    ChargeCut<D> cut = cut_charge<D>(ch, hosts, hdr.axisymmetric);
+    ChargeCut<D> cut = cut_charge<D>(ch, hosts, hdr.axisymmetric, &align, &aligned);
     Pending pc{std::move(cut.x), cut.dx, ch.density, 0.0, cut.v, ch.material};  // e = 0: the JWL EOS sets e0/rho0
     model.bodies.push_back(BodySummary{ch.name, ch.material_name, 0, 0.0, 0.0, ch.mass});
     body_names.push_back(ch.name);
@@ -206,15 +214,33 @@ Model<D> build_model(const Params& scenario) {
     pl.axis = read_axis(bt, "axis", D);
     pl.position = bt.number("position");
     pl.noslip = type == "wall";
-    // The material side: where the particles are.
+    // The material side: where the bodies' particles are.
     size_t plus = 0, minus = 0;
-    for (const auto& pb : pending)
-      for (const auto& x : pb.x) (x[pl.axis] >= pl.position ? plus : minus)++;
+    for (size_t k = 0; k < body_tables.size(); ++k)
+      for (const auto& x : pending[k].x) (x[pl.axis] >= pl.position ? plus : minus)++;
     if (plus > 0 && minus > 0)
       bt.fail("position", fmt::format("particles lie on both sides of the plane {} = {} ({} and {}): expected all on one side",
                                       "xyz"[pl.axis], pl.position, plus, minus));
     pl.side = plus > 0 ? 1 : -1;
     planes.push_back(pl);
+    // A charge through the plane (centred on a symmetry plane of a quarter model) is cut by it:
+    // the part on the material side stays, as for bodies.
+    for (size_t c = 0; c < charges.size(); ++c)
+      std::erase_if(pending[body_tables.size() + c].x,
+                    [&](const Vec<D>& x) { return (x[pl.axis] - pl.position) * pl.side < 0.0; });
+  }
+  {
+    std::vector<std::array<double, 3>> cuts;
+    for (const auto& pl : planes) cuts.push_back({double(pl.axis), pl.position, double(pl.side)});
+    for (size_t c = 0; c < charges.size(); ++c) {
+      const size_t k = body_tables.size() + c;
+      if (pending[k].x.empty())
+        charges[c].table->fail("center", fmt::format("charge \"{}\" ({}) lies wholly outside the symmetry planes",
+                                                     charges[c].name, charges[c].description));
+      // What the part inside should weigh (the requested mass of the whole shape times the
+      // volume fraction inside, sampled finely), so the lattice error is reported on it.
+      model.bodies[k].requested_mass *= inside_fraction<D>(charges[c], pending[k].dx, cuts, hdr.axisymmetric);
+    }
   }
   if (hdr.axisymmetric) {
     bool has_axis = false;
@@ -297,6 +323,9 @@ Model<D> build_model(const Params& scenario) {
     model.gauges.emplace_back(g.string("name"), read_vec<D>(g, "position"));
   }
 
+  // [run] start_from: the shared bodies take another run's state (model/start_from.hpp).
+  if (!sim.run.start_from.empty())
+    model.start_notes = apply_start_from<D>(model, sim.run.start_from, sim.run.start_from_where);
   root.finish();
   return model;
 }

@@ -37,6 +37,7 @@ struct Model {
   FeBody<D>* fe = nullptr;              // the FE body (owned by sim->other_bodies), null without [[parts]]
   std::vector<FePartSummary> fe_parts;  // one per [[parts]] table
   std::vector<FeGauge<D>> fe_gauges;    // [[gauges]] with a `part`
+  std::vector<std::string> start_notes; // [run] start_from: what was carried (model/start_from.hpp)
 };
 
 /// Build everything and run root.finish() (unknown keys). Nothing is written to disk.

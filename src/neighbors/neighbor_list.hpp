@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "solver/state_visitor.hpp"
 
 namespace bastion {
 
@@ -71,6 +72,10 @@ class NeighborList {
   double kappa() const { return kappa_; }
   double skin() const { return skin_; }
   size_t n_query() const { return offsets_.size() - 1; }
+
+  /// Checkpoint state: the lists, the positions and h they were built from and the build count
+  /// (so a restart rebuilds on the same steps as a run straight through); neighbor_list_state.cpp.
+  void visit_state(StateVisitor& v);
 
  private:
   double kappa_;

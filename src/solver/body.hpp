@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/vec.hpp"
+#include "solver/state_visitor.hpp"
 
 namespace bastion {
 
@@ -61,6 +62,9 @@ class Body {
   virtual Vec<D> momentum() const = 0;
   /// Throws NumericalError naming the point when the state is not finite or physical.
   virtual void check_state(double time) const {}
+  /// Name every state array a restart needs (solver/state_visitor.hpp); loads when v.loading().
+  /// Called at a step boundary (after Simulation::step() or initialize()).
+  virtual void visit_state(StateVisitor& v) = 0;
 };
 
 }  // namespace bastion

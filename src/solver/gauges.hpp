@@ -25,6 +25,13 @@ class Gauge {
   /// All zero (and covered = false) when no particle's kernel reaches the gauge.
   std::vector<double> sample(const SphSystem<D>& sph);
   bool covered() const { return covered_; }
+  /// Checkpoint state: the candidate particles and the neighbour build they were found at.
+  void visit_state(StateVisitor& v) {
+    v.section("gauge " + name_);
+    v.array("candidates", candidates_);
+    v.value("seen_builds", seen_builds_);
+    v.value("covered", covered_);
+  }
 
  private:
   void refresh(const SphSystem<D>& sph);

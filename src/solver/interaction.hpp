@@ -29,6 +29,9 @@ class Interaction {
   virtual EnergyReport energy() const { return {}; }
   /// Called after each full step with the step size (to accumulate boundary work).
   virtual void end_step(Simulation<D>& sim, double dt) {}
+  /// Name the state that changes after setup() (accumulated work, recorded forces, bindings
+  /// that follow particle re-sorts); solver/state_visitor.hpp. Called after setup().
+  virtual void visit_state(StateVisitor& v) = 0;
 };
 
 }  // namespace bastion

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "solver/body.hpp"
 #include "solver/interaction.hpp"
 #include "sph/sph_system.hpp"
@@ -28,6 +29,10 @@ struct RunControls {
   double dt_growth = 1.1;        // largest dt_new / dt_old
   long max_cycles = 0;           // 0 = no limit
   double energy_warning = 0.05;  // relative energy error that triggers a warning
+  bool checkpoint = true;        // write DIR/checkpoint.bcp (at the end, every interval, on a stop)
+  double checkpoint_interval = 0.0;  // s of simulated time between checkpoints (0: at the end only)
+  std::string start_from;        // checkpoint of another scenario's run to take the bodies' state from
+  SourceLoc start_from_where;    // the key, for errors
 };
 
 template <int D>
@@ -58,6 +63,10 @@ class Simulation {
   double initial_energy() const { return e0_; }
   /// (E - E0 - W_ext) / max(|E0|, largest kinetic + internal magnitude seen).
   double energy_error() const;
+  /// Checkpoint state (solver/state_visitor.hpp): time, step, cycle, energy reference, then
+  /// every body and interaction in order; simulation_state.cpp. Loading expects the same bodies
+  /// and interactions, built from the same scenario and initialize()d.
+  void visit_state(StateVisitor& v);
 
  private:
   void compute_dt();

@@ -62,6 +62,7 @@ void SphSystem<D>::initialize(double time) {
   p.n_real = p.x.size();
   p.resize(p.n_real);
   for (size_t i = 0; i < p.n_real; ++i) {
+    if (i < carried_.size() && carried_[i]) continue;  // [run] start_from: state from a checkpoint
     PointState st = p.pt.gather(i);
     materials_[p.material[i]]->init(st);
     p.pt.scatter(i, st);

@@ -41,6 +41,10 @@ class SphSystem final : public Body<D> {
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;
+  void visit_state(StateVisitor& v) override;  // sph_state.cpp
+  /// Particles (by index, before initialize()) whose state came from another run's checkpoint
+  /// ([run] start_from): initialize() keeps their material state, h and eta0.
+  void set_carried(std::vector<uint8_t> carried) { carried_ = std::move(carried); }
 
   Particles<D> p;
 
@@ -85,6 +89,7 @@ class SphSystem final : public Body<D> {
   std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
   bool any_art_stress_ = false;
   size_t rebuilds_since_sort_ = 0;
+  std::vector<uint8_t> carried_;  // set_carried()
 
   /// Fill pair_j_, pair_f_, pair_n_ from the current x and h (what rates() does on the way).
   void fill_pair_cache();

@@ -1,0 +1,36 @@
+#pragma once
+// What a checkpoint of a `bastion run` holds besides the output folder's counters: the
+// simulation (bodies, interactions, energy reference), the SPH gauges and the time loop's
+// schedule (next field, history and checkpoint times), in this order (io/checkpoint.hpp).
+#include "model/build.hpp"
+#include "solver/state_visitor.hpp"
+
+namespace bastion {
+
+struct LoopState {
+  double next_field = 0.0;       // s
+  double next_hist = 0.0;        // s
+  double next_checkpoint = 0.0;  // s
+  bool warned = false;           // the energy warning was given
+};
+
+inline LoopState initial_loop(const RunControls& r) {
+  LoopState l;
+  l.next_field = r.output_interval > 0 ? r.output_interval : r.end_time;
+  l.next_hist = r.history_interval;
+  l.next_checkpoint = r.checkpoint_interval > 0 ? r.checkpoint_interval : r.end_time;
+  return l;
+}
+
+template <int D>
+void visit_model_state(StateVisitor& v, Model<D>& m, LoopState& loop) {
+  m.sim->visit_state(v);
+  for (auto& g : m.gauges) g.visit_state(v);
+  v.section("loop");
+  v.value("next_field", loop.next_field);
+  v.value("next_hist", loop.next_hist);
+  v.value("next_checkpoint", loop.next_checkpoint);
+  v.value("warned", loop.warned);
+}
+
+}  // namespace bastion

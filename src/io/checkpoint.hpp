@@ -1,0 +1,110 @@
+#pragma once
+// Checkpoint files: the binary form of a run's state (solver/state_visitor.hpp).
+//
+//   offset  size  field
+//   0       16    magic "BASTION-CKPT\0\0\0\0"
+//   16      4     format version (kCheckpointVersion), little endian like everything below
+//   20      4     dimension (1, 2, 3)
+//   24      8     scenario hash (FNV-1a 64 of the scenario file's bytes)
+//   32      8     payload length P (bytes)
+//   40      P     records: u32 name length, name, u64 element size, u64 count, count * size bytes
+//   40 + P  8     FNV-1a 64 of bytes [0, 40 + P)
+//
+// A file is written whole to NAME.tmp, fsync'ed and renamed over NAME, so a run killed at any
+// moment leaves the previous checkpoint intact. read_checkpoint() checks everything before a
+// single record is used: magic (a foreign file), version, length (truncated), checksum
+// (corrupt), dimension and scenario hash (another scenario); each refusal is an InputError
+// naming the file, so the CLI exits 2 before it writes anything.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+#include <string>
+#include <string_view>
+
+#include "solver/state_visitor.hpp"
+
+namespace bastion {
+
+inline constexpr uint32_t kCheckpointVersion = 1;
+
+/// FNV-1a 64-bit hash (checksums, scenario identity).
+uint64_t fnv1a64(std::string_view bytes, uint64_t h = 0xcbf29ce484222325ULL);
+/// Hash of a file's bytes (the scenario identity a checkpoint carries).
+uint64_t file_hash(const std::string& path);
+
+/// Collects records in memory (StateVisitor that saves).
+class CheckpointWriter final : public StateVisitor {
+ public:
+  bool loading() const override { return false; }
+  void record(std::string_view name, size_t elem_size, size_t count,
+              const std::function<void*(size_t)>& data) override;
+  const std::string& payload() const { return buf_; }
+
+ protected:
+  [[noreturn]] void mismatch(std::string_view, const std::string&, size_t, const std::string&) override;
+
+ private:
+  std::string buf_;
+};
+
+/// Writes header + payload + checksum to path atomically (tmp, fsync, rename).
+void write_checkpoint(const std::string& path, int dimension, uint64_t scenario_hash, const std::string& payload);
+
+/// A validated checkpoint, read whole.
+struct CheckpointFile {
+  std::string path;
+  int dimension = 0;
+  uint64_t scenario_hash = 0;
+  std::string payload;
+};
+/// Reads and validates a checkpoint (see the file comment). expected_hash = 0: any scenario.
+CheckpointFile read_checkpoint(const std::string& path, int dimension, uint64_t expected_hash,
+                               const std::string& scenario);
+
+/// Reads records back in order (StateVisitor that loads); a record of another name, element size
+/// or an overrun is an InputError naming the checkpoint.
+class CheckpointReader final : public StateVisitor {
+ public:
+  explicit CheckpointReader(const CheckpointFile& f) : f_(f) {}
+  bool loading() const override { return true; }
+  void record(std::string_view name, size_t elem_size, size_t count,
+              const std::function<void*(size_t)>& data) override;
+  bool at_end() const { return pos_ == f_.payload.size(); }
+  /// The name of the next record without consuming it ("" at the end).
+  std::string peek_name() const;
+
+ protected:
+  [[noreturn]] void mismatch(std::string_view name, const std::string& expected, size_t count,
+                             const std::string& found) override;
+
+ private:
+  const CheckpointFile& f_;
+  size_t pos_ = 0;
+};
+
+/// Random access to a checkpoint's records by section and name (what [run] start_from takes from
+/// another scenario's run): the payload is scanned once; reader(section) is a StateVisitor that
+/// loads that section's records by name, in any order.
+class CheckpointSections {
+ public:
+  explicit CheckpointSections(const CheckpointFile& f);
+  bool has(const std::string& section) const;
+  /// Section names in file order ("simulation", "sph", "fe NAME", "rigid NAME", ...).
+  const std::vector<std::string>& sections() const { return order_; }
+  std::unique_ptr<StateVisitor> reader(const std::string& section) const;
+
+  struct Rec {
+    size_t elem_size, count, offset;
+  };
+  const Rec* find(const std::string& section, const std::string& name) const;
+  const CheckpointFile& file() const { return f_; }
+
+ private:
+  const CheckpointFile& f_;
+  std::map<std::pair<std::string, std::string>, Rec> recs_;
+  std::vector<std::string> order_;
+};
+
+}  // namespace bastion

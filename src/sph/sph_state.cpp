@@ -1,0 +1,52 @@
+// SphSystem checkpoint state (solver/state_visitor.hpp): every particle array, ghosts included
+// (the ghost set is rebuilt only with the neighbour lists, so it is state), the neighbour lists
+// with their build counter and the Morton re-sort counter, so that a restart rebuilds, re-sorts
+// and sums in exactly the order of a run straight through.
+#include <stdexcept>
+
+#include "sph/particles_state.hpp"
+#include "sph/sph_system.hpp"
+
+namespace bastion {
+
+template <int D>
+void SphSystem<D>::visit_state(StateVisitor& v) {
+  v.section("sph");
+  // Names first: a checkpoint of other bodies or materials is refused before any array is used.
+  std::string bodies, mats;
+  for (const auto& b : body_names_) bodies += b + "\n";
+  for (const auto& m : materials_) mats += m->name() + "\n";
+  const std::string want_bodies = bodies, want_mats = mats;
+  v.text("body_names", bodies);
+  v.text("material_names", mats);
+  if (v.loading() && (bodies != want_bodies || mats != want_mats))
+    throw std::runtime_error("checkpoint: SPH bodies and materials differ from the scenario's");
+  visit_particles(v, p);
+  v.array("art_stress", art_stress_);
+  v.array("as_on", as_on_);
+  v.array("active", active_);
+  v.value("rebuilds_since_sort", rebuilds_since_sort_);
+  nlist_.visit_state(v);
+  if (v.loading()) {
+    pair_cache_ok_ = false;
+    const size_t n = p.size();
+    for (auto sz : {p.v.size(), p.a.size(), p.h.size(), p.m.size(), p.id.size(), p.pt.size()})
+      if (sz != n || p.n_real > n) throw std::runtime_error("checkpoint: SPH arrays of different lengths");
+    for (auto mat : p.material)
+      if (mat >= materials_.size()) throw std::runtime_error("checkpoint: SPH material index out of range");
+    for (auto b : p.body)
+      if (b >= body_names_.size()) throw std::runtime_error("checkpoint: SPH body index out of range");
+    for (size_t g = p.n_real; g < n; ++g)
+      if (p.ghost_source[g] >= p.n_real) throw std::runtime_error("checkpoint: SPH ghost source out of range");
+    for (uint32_t j : nlist_.indices())
+      if (j >= n) throw std::runtime_error("checkpoint: neighbour index out of range");
+    if (nlist_.offsets().size() != p.n_real + 1 && nlist_.builds() > 0)
+      throw std::runtime_error("checkpoint: neighbour list of a different particle count");
+  }
+}
+
+template void SphSystem<1>::visit_state(StateVisitor&);
+template void SphSystem<2>::visit_state(StateVisitor&);
+template void SphSystem<3>::visit_state(StateVisitor&);
+
+}  // namespace bastion

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Checkpoints and restart (issue 12 item 1; signals of issue 13 item 4), through the real binary
+# on tests/data/restart/mixed.toml (SPH with ghosts + FE + tie + contact + rigid body + gravity +
+# gauges, several neighbour rebuilds and Morton re-sorts):
+#  - a run killed with SIGKILL after its first checkpoint, restarted from it, ends bit for bit
+#    as the run straight through (final checkpoint, glstat, gauges, matsum, .pvd and the last
+#    fields compared byte for byte), with 1 and 2 threads;
+#  - SIGTERM stops a run cleanly: exit 143, ERROR TERMINATION naming the signal, a checkpoint,
+#    the last output; its restart also ends bit for bit as the run straight through;
+#  - a truncated, corrupt or foreign file, or a checkpoint of another scenario, is refused with a
+#    clear message and exit 2, and the output folder is left byte for byte as it was.
+set -u
+bin=$1; src=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+scen="$tmp/mixed.toml"
+cp "$src/tests/data/restart/mixed.toml" "$scen"
+pass=0; fail=0
+ok() { echo "ok   $*"; pass=$((pass + 1)); }
+bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+files="checkpoint.bcp glstat.csv matsum.csv gauge_centre.csv gauge_slab_mid.csv result.pvd particles_0004.vtp fe_0004.vtu rigid_square_0004.vtu"
+same() {  # same DIR1 DIR2: every final file byte-identical
+  for f in $files; do
+    [ -e "$1/$f" ] || { echo "  missing $1/$f"; return 1; }
+    cmp -s "$1/$f" "$2/$f" || { echo "  differs: $f"; return 1; }
+  done
+  return 0
+}
+snapshot() { (cd "$1" && find . -type f | sort | xargs sha256sum); }
+# Start a run in the background, wait for its first checkpoint, then send it a signal.
+run_and_signal() {  # DIR THREADS SIGNAL -> sets rc
+  "$bin" run "$scen" --out "$1" --threads "$2" --quiet > "$1.stdout" 2>&1 &
+  local pid=$!
+  while [ ! -e "$1/checkpoint.bcp" ] && kill -0 $pid 2> /dev/null; do sleep 0.01; done
+  kill -"$3" $pid 2> /dev/null
+  wait $pid; rc=$?
+}
+
+for th in 1 2; do
+  "$bin" run "$scen" --out "$tmp/straight$th" --threads $th --quiet > /dev/null 2>&1 || bad "straight run ($th threads)"
+  grep -q "NORMAL TERMINATION" "$tmp/straight$th/listing.txt" || bad "straight run did not end normally"
+
+  run_and_signal "$tmp/killed$th" $th KILL
+  if grep -q "TERMINATION" "$tmp/killed$th/listing.txt"; then
+    bad "SIGKILL came after the run ended ($th threads): the case is too short for this machine"
+  else
+    python3 - "$tmp/killed$th" <<'PY' || bad "killed run left unreadable output"
+import sys, os, xml.etree.ElementTree as ET
+d = sys.argv[1]
+files = [x.get("file") for x in ET.parse(os.path.join(d, "result.pvd")).getroot().iter("DataSet")]
+assert files and all(os.path.exists(os.path.join(d, f)) for f in files), files
+rows = open(os.path.join(d, "glstat.csv")).read().splitlines()
+assert len(rows) >= 3 and all(len(r.split(",")) == len(rows[1].split(",")) for r in rows[2:]), "glstat rows"
+PY
+    ok "SIGKILL ($th threads, rc $rc): the output written so far is readable"
+  fi
+  cp "$tmp/killed$th/checkpoint.bcp" "$tmp/killed$th.bcp"
+  "$bin" run "$scen" --out "$tmp/killed$th" --threads $th --restart "$tmp/killed$th.bcp" --quiet > "$tmp/r.out" 2>&1
+  rc=$?
+  [ $rc -eq 0 ] || { bad "restart after SIGKILL: exit $rc"; cat "$tmp/r.out"; }
+  if same "$tmp/straight$th" "$tmp/killed$th"; then
+    ok "restart after SIGKILL ($th threads) = straight run, bit for bit ($(sha256sum < "$tmp/straight$th/checkpoint.bcp" | cut -c1-16))"
+  else bad "restart after SIGKILL ($th threads) differs from the straight run"; fi
+
+  run_and_signal "$tmp/term$th" $th TERM
+  last=$(tail -1 "$tmp/term$th/listing.txt")
+  if [ $rc -eq 143 ] && [[ "$last" == "ERROR TERMINATION: interrupted by SIGTERM at t = "* ]] &&
+      grep -q '"termination": "ERROR"' "$tmp/term$th/summary.json"; then
+    ok "SIGTERM ($th threads): exit 143, '$last'"
+  else bad "SIGTERM ($th threads): exit $rc, listing ends '$last'"; fi
+  "$bin" run "$scen" --out "$tmp/term$th" --threads $th --restart "$tmp/term$th/checkpoint.bcp" --quiet > "$tmp/r.out" 2>&1 ||
+    { bad "restart after SIGTERM"; cat "$tmp/r.out"; }
+  if same "$tmp/straight$th" "$tmp/term$th"; then ok "restart after SIGTERM ($th threads) = straight run, bit for bit"
+  else bad "restart after SIGTERM ($th threads) differs from the straight run"; fi
+done
+
+# Refusals: exit 2, a clear message, the output folder untouched.
+out="$tmp/straight1"
+ck="$tmp/good.bcp"; cp "$out/checkpoint.bcp" "$ck"
+size=$(stat -c %s "$ck")
+head -c $((size / 2)) "$ck" > "$tmp/truncated.bcp"
+cp "$ck" "$tmp/corrupt.bcp"
+printf '\x5a' | dd of="$tmp/corrupt.bcp" bs=1 seek=$((size / 2)) conv=notrunc status=none
+sed 's/^end_time = 1.2e-4/end_time = 1.3e-4/' "$scen" > "$tmp/other.toml"
+refuse() {  # SCENARIO CHECKPOINT EXPECTED-TEXT LABEL
+  local before; before=$(snapshot "$out")
+  "$bin" run "$1" --out "$out" --restart "$2" --quiet > "$tmp/refuse.out" 2>&1
+  local rc=$?
+  if [ $rc -eq 2 ] && grep -q "$3" "$tmp/refuse.out" && [ "$before" == "$(snapshot "$out")" ]; then
+    ok "$4 refused, exit 2, folder untouched: $(head -1 "$tmp/refuse.out")"
+  else bad "$4: exit $rc, message '$(cat "$tmp/refuse.out")'"; fi
+}
+refuse "$scen" "$tmp/truncated.bcp" "truncated" "truncated checkpoint"
+refuse "$scen" "$tmp/corrupt.bcp" "corrupt: the checksum" "corrupt checkpoint"
+refuse "$scen" "$scen" "not a Bastion checkpoint" "foreign file"
+refuse "$tmp/other.toml" "$ck" "written by a different scenario" "checkpoint of another scenario"
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

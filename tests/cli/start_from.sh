@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# [run] start_from (issue 12 item 2): a scenario starts from another scenario's checkpoint,
+# changed. A = tests/data/restart/mixed.toml (a rigid square strikes an SPH block tied to an FE
+# slab). B1 keeps every body: its first state equals A's last (kinetic, internal, hourglass and
+# contact energy and momentum in glstat.csv to the printed 11 digits). B2 removes the square and
+# its contact, adds a TNT charge (its own lattice, cut by the symmetry plane x = 0) at the
+# struck face, a gauge, a shorter end time and other outputs: the carried block loses exactly
+# the particles the charge overlaps, the square is gone, the charge burns and the run ends
+# normally. A checkpoint of another dimension is refused (exit 2).
+set -u
+bin=$1; src=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+pass=0; fail=0
+ok() { echo "ok   $*"; pass=$((pass + 1)); }
+bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+a="$src/tests/data/restart/mixed.toml"
+"$bin" run "$a" --out "$tmp/A" --threads 1 --quiet > /dev/null 2>&1 || bad "run A"
+ck="$tmp/A/checkpoint.bcp"
+
+# B1: the same model, started from A's end.
+sed -e "s|^checkpoint_interval.*|start_from = \"$ck\"|" -e 's/^end_time = 1.2e-4/end_time = 1.0e-5/' "$a" > "$tmp/b1.toml"
+"$bin" run "$tmp/b1.toml" --out "$tmp/B1" --threads 1 --quiet > "$tmp/b1.out" 2>&1 || { bad "run B1"; cat "$tmp/b1.out"; }
+python3 - "$tmp/A/glstat.csv" "$tmp/B1/glstat.csv" <<'PY' && ok "B1 starts where A ended (energies and momentum)" || bad "B1 does not start where A ended"
+import csv, sys
+def rows(p):
+    r = [l for l in open(p) if not l.startswith("#")]
+    return list(csv.DictReader(r))
+a, b = rows(sys.argv[1])[-1], rows(sys.argv[2])[0]
+assert float(b["time"]) == 0.0, b["time"]
+for k in ["kinetic", "internal", "hourglass", "contact", "momentum_x", "momentum_y"]:
+    va, vb = float(a[k]), float(b[k])
+    print(f"  {k}: A end {va:.10e}, B1 start {vb:.10e}")
+    assert abs(va - vb) <= 1e-9 * max(abs(va), 1e-12) + 1e-300, k
+PY
+
+# B2: square and contact removed, a charge in the struck face, a new gauge, other outputs.
+python3 - "$a" "$tmp/b2.toml" "$ck" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = re.sub(r"\[\[rigid_bodies\]\].*?(?=\[\[gauges\]\])", "", s, flags=re.S)  # square and its contact
+s = s.replace("checkpoint_interval = 2.0e-5", f'start_from = "{sys.argv[3]}"')
+s = s.replace("end_time = 1.2e-4", "end_time = 2.0e-5").replace("output_interval = 3.0e-5", "output_interval = 1.0e-5")
+s += '''
+[materials.TNT]
+preset = "TNT"
+
+[[charges]]
+name = "charge"
+material = "TNT"
+mass = 0.2
+shape = "sphere"
+center = [0.0, 0.036]
+spacing = 0.002
+
+[[gauges]]
+name = "above_charge"
+position = [0.004, 0.03]
+'''
+open(sys.argv[2], "w").write(s)
+PY
+"$bin" run "$tmp/b2.toml" --out "$tmp/B2" --threads 1 --quiet > "$tmp/b2.out" 2>&1 || { bad "run B2"; cat "$tmp/b2.out"; }
+python3 - "$tmp/A" "$tmp/B2" <<'PY' && ok "B2: square removed, charge placed and burnt, block carried less the overlap" || bad "B2"
+import json, sys, os
+A, B = sys.argv[1], sys.argv[2]
+sa, sb = json.load(open(os.path.join(A, "summary.json"))), json.load(open(os.path.join(B, "summary.json")))
+lst = open(os.path.join(B, "listing.txt")).read()
+print("  " + "\n  ".join(l for l in lst.splitlines() if l.startswith("start_from") or l.startswith("  ")))
+assert sb["termination"] == "NORMAL", sb.get("error")
+assert abs(sb["end_time_s"] - 2.0e-5) < 1e-12
+nb = {b["name"]: b for b in sb["bodies"]}
+na = {b["name"]: b for b in sa["bodies"]}
+import re
+m = re.search(r"SPH body block: (\d+) particles carried, (\d+) removed", lst)
+assert m, "no carried/removed line"
+carried, removed = int(m.group(1)), int(m.group(2))
+assert removed > 0 and carried + removed == na["block"]["particles"], (carried, removed)
+assert nb["block"]["particles"] == carried
+assert nb["charge"]["particles"] > 0
+assert "rigid square: not in this scenario, removed" in lst
+assert os.path.exists(os.path.join(B, "gauge_above_charge.csv"))
+assert not any(f.startswith("rigid_square") for f in os.listdir(B))
+print(f"  block {carried} carried + {removed} removed = A's {na['block']['particles']}; charge {nb['charge']['particles']} particles")
+PY
+
+# A 3D scenario cannot start from a 2D checkpoint.
+sed -e "s|^end_time|start_from = \"$ck\"\nend_time|" "$src/examples/sedov-3d.toml" > "$tmp/b3.toml"
+"$bin" run "$tmp/b3.toml" --out "$tmp/B3" --quiet > "$tmp/b3.out" 2>&1
+rc=$?
+if [ $rc -eq 2 ] && grep -q "written by a 2D run, the scenario is 3D" "$tmp/b3.out" && [ ! -e "$tmp/B3" ]; then
+  ok "checkpoint of another dimension refused: $(head -1 "$tmp/b3.out")"
+else bad "3D from 2D: exit $rc, $(cat "$tmp/b3.out")"; fi
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
