@@ -57,6 +57,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   listing.line(fmt::format("dimension {}{}, {} particles, {} FE elements, {} thread(s)", D,
                            sim.axisymmetric ? " (axisymmetric)" : "", sim.sph ? sim.sph->p.n_real : 0, fe_elements,
                            omp_get_max_threads()));
+  for (const auto& l : model.start_notes) listing.line(l);  // [run] start_from: what was carried
   for (const auto& b : model.bodies)  // [[charges]]: realised vs requested mass (lattice error)
     if (b.requested_mass > 0.0)
       listing.line(fmt::format("charge {}: {} particles, mass {:.6e} realised, {:.6e} requested ({:+.2f}%, lattice)",
@@ -172,6 +173,7 @@ int check_dim(const Params& root, const std::string& path) {
   auto& sim = *model.sim;
   sim.initialize();
   fmt::print("scenario {}: dimension {}{}\n", path, D, sim.axisymmetric ? " (axisymmetric)" : "");
+  for (const auto& l : model.start_notes) fmt::print("{}\n", l);
   const char* mass_unit = D == 3 || sim.axisymmetric ? "kg" : (D == 2 ? "kg/m" : "kg/m2");
   double mass = 0.0;
   size_t n = 0;

@@ -85,7 +85,7 @@ TEST(Checkpoint, RoundTripAndRefusals) {
       r2.array("x", wrong);
       ADD_FAILURE() << "element size not checked";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("8-byte elements"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("24-byte elements, expected 8"), std::string::npos) << e.what();
     }
     CheckpointReader r3(f);
     try {
