@@ -157,7 +157,8 @@ int run_dim(const Params& root, const RunArgs& args) {
       const std::string path = args.out_dir + "/checkpoint_error.bcp";
       try {
         save(path);
-        listing.line(fmt::format("state at the stop: {} (the last good state is in {})", path, ckpt_path));
+        listing.line(fmt::format("state at the stop: {}{}", path,
+                                 std::filesystem::exists(ckpt_path) ? " (the last good state: " + ckpt_path + ")" : ""));
       } catch (const std::exception& w) {
         listing.line(fmt::format("could not write {}: {}", path, w.what()));
       }

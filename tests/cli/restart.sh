@@ -5,8 +5,9 @@
 #  - a run killed with SIGKILL after its first checkpoint, restarted from it, ends bit for bit
 #    as the run straight through (final checkpoint, glstat, gauges, matsum, .pvd and the last
 #    fields compared byte for byte), with 1 and 2 threads;
-#  - SIGTERM stops a run cleanly: exit 143, ERROR TERMINATION naming the signal, a checkpoint,
-#    the last output; its restart also ends bit for bit as the run straight through;
+#  - SIGTERM (SIGINT) stops a run cleanly: exit 143 (130), ERROR TERMINATION naming the signal,
+#    a checkpoint, the last output; its restart also ends bit for bit as the run straight through;
+#  - a numerical failure leaves the state at the stop in checkpoint_error.bcp;
 #  - a truncated, corrupt or foreign file, or a checkpoint of another scenario, is refused with a
 #    clear message and exit 2, and the output folder is left byte for byte as it was.
 set -u
@@ -61,16 +62,18 @@ PY
     ok "restart after SIGKILL ($th threads) = straight run, bit for bit ($(sha256sum < "$tmp/straight$th/checkpoint.bcp" | cut -c1-16))"
   else bad "restart after SIGKILL ($th threads) differs from the straight run"; fi
 
-  run_and_signal "$tmp/term$th" $th TERM
+  # SIGTERM with 1 thread, SIGINT (Ctrl-C) with 2.
+  if [ $th -eq 1 ]; then sig=TERM; want=143; else sig=INT; want=130; fi
+  run_and_signal "$tmp/term$th" $th $sig
   last=$(tail -1 "$tmp/term$th/listing.txt")
-  if [ $rc -eq 143 ] && [[ "$last" == "ERROR TERMINATION: interrupted by SIGTERM at t = "* ]] &&
+  if [ $rc -eq $want ] && [[ "$last" == "ERROR TERMINATION: interrupted by SIG$sig at t = "* ]] &&
       grep -q '"termination": "ERROR"' "$tmp/term$th/summary.json"; then
-    ok "SIGTERM ($th threads): exit 143, '$last'"
-  else bad "SIGTERM ($th threads): exit $rc, listing ends '$last'"; fi
+    ok "SIG$sig ($th threads): exit $rc, '$last'"
+  else bad "SIG$sig ($th threads): exit $rc, listing ends '$last'"; fi
   "$bin" run "$scen" --out "$tmp/term$th" --threads $th --restart "$tmp/term$th/checkpoint.bcp" --quiet > "$tmp/r.out" 2>&1 ||
-    { bad "restart after SIGTERM"; cat "$tmp/r.out"; }
-  if same "$tmp/straight$th" "$tmp/term$th"; then ok "restart after SIGTERM ($th threads) = straight run, bit for bit"
-  else bad "restart after SIGTERM ($th threads) differs from the straight run"; fi
+    { bad "restart after SIG$sig"; cat "$tmp/r.out"; }
+  if same "$tmp/straight$th" "$tmp/term$th"; then ok "restart after SIG$sig ($th threads) = straight run, bit for bit"
+  else bad "restart after SIG$sig ($th threads) differs from the straight run"; fi
 done
 
 # Refusals: exit 2, a clear message, the output folder untouched.
@@ -93,6 +96,15 @@ refuse "$scen" "$tmp/truncated.bcp" "truncated" "truncated checkpoint"
 refuse "$scen" "$tmp/corrupt.bcp" "corrupt: the checksum" "corrupt checkpoint"
 refuse "$scen" "$scen" "not a Bastion checkpoint" "foreign file"
 refuse "$tmp/other.toml" "$ck" "written by a different scenario" "checkpoint of another scenario"
+
+# A numerical stop (the unstable elastic bar of unstable_run.sh) writes checkpoint_error.bcp.
+sed -e 's/velocity = \[10.0\]/velocity = [800.0]/' -e 's/^cfl = 0.3/cfl = 0.3\nmin_time_step = 5.0e-8/' \
+  "$src/examples/elastic-bar.toml" > "$tmp/unstable.toml"
+"$bin" run "$tmp/unstable.toml" --out "$tmp/unstable" --quiet > /dev/null 2>&1
+rc=$?
+if [ $rc -eq 3 ] && [ -s "$tmp/unstable/checkpoint_error.bcp" ] && grep -q "state at the stop" "$tmp/unstable/listing.txt"; then
+  ok "numerical stop (exit 3) left checkpoint_error.bcp"
+else bad "numerical stop: exit $rc, no checkpoint_error.bcp"; fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
