@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include "core/error.hpp"
 
 namespace bastion {
 
@@ -38,8 +41,10 @@ std::vector<std::string> describe_rigid_bodies(const Simulation<D>& sim) {
 }
 
 template <int D>
-RigidHistory<D>::RigidHistory(const std::string& dir, const Simulation<D>& sim) : sim_(sim) {
+RigidHistory<D>::RigidHistory(const std::string& dir, const Simulation<D>& sim, bool resume) : dir_(dir), sim_(sim) {
   for (const auto* rb : rigid_bodies_of(sim)) {
+    tracks_.push_back({rb, rb->center(), rb->velocity()});
+    if (resume) continue;
     std::vector<std::string> cols{"time"};
     for (const char* q : {"x", "v", "a", "f"})
       for (int k = 0; k < D; ++k) cols.push_back(fmt::format("{}_{}", q, axis_name(k)));
@@ -47,13 +52,65 @@ RigidHistory<D>::RigidHistory(const std::string& dir, const Simulation<D>& sim) 
       for (int k = 0; k < 3; ++k) cols.push_back(fmt::format("w_{}", axis_name(k)));
     else if constexpr (D == 2)
       cols.push_back("w_z");
-    csv_.emplace_back(dir + "/rigid_" + rb->name() + ".csv",
+    csv_.emplace_back(path(*rb),
                       fmt::format("rigid body {}: centre position x, velocity v, acceleration a, summed interaction "
                                   "force f, angular velocity w",
                                   rb->name()),
                       "s, m, m/s, m/s2, N (model units: N/m planar 2D, N/rad axisymmetric), rad/s", cols);
-    tracks_.push_back({rb, rb->center(), rb->velocity()});
   }
+}
+
+template <int D>
+void RigidHistory<D>::visit_state(StateVisitor& v) {
+  v.section("rigid_history");
+  uint8_t started = started_;
+  v.value("started", started);
+  std::vector<double> track;  // per body: x0, v0 (D each), peak deceleration, its time
+  std::vector<long> bytes;
+  std::vector<size_t> rows, columns;
+  if (!v.loading())
+    for (size_t b = 0; b < tracks_.size(); ++b) {
+      const Track& t = tracks_[b];
+      for (int k = 0; k < D; ++k) track.push_back(t.x0[k]);
+      for (int k = 0; k < D; ++k) track.push_back(t.v0[k]);
+      track.push_back(t.peak_decel);
+      track.push_back(t.peak_time);
+      bytes.push_back(csv_[b].bytes());
+      rows.push_back(csv_[b].rows());
+      columns.push_back(csv_[b].columns());
+    }
+  v.array("tracks", track);
+  v.array("files.bytes", bytes);
+  v.array("files.rows", rows);
+  v.array("files.columns", columns);
+  if (!v.loading()) return;
+  const size_t per = 2 * D + 2;
+  if (bytes.size() != tracks_.size() || track.size() != per * tracks_.size())
+    throw InputError(SourceLoc{dir_}, "", "checkpoint refused: it holds the output of a model with other rigid bodies");
+  started_ = started != 0;
+  for (size_t b = 0; b < tracks_.size(); ++b) {
+    Track& t = tracks_[b];
+    const double* q = track.data() + per * b;
+    for (int k = 0; k < D; ++k) { t.x0[k] = q[k]; t.v0[k] = q[D + k]; }
+    t.peak_decel = q[2 * D];
+    t.peak_time = q[2 * D + 1];
+    std::error_code ec;
+    const auto len = std::filesystem::file_size(path(*t.body), ec);
+    if (ec || static_cast<long>(len) < bytes[b])
+      throw InputError(SourceLoc{path(*t.body)}, "",
+                       fmt::format("cannot continue the output folder: this file {} (the checkpoint needs {} bytes); "
+                                   "restart into the folder the checkpointed run wrote (--out)",
+                                   ec ? "is missing" : fmt::format("has {} bytes", len), bytes[b]));
+    pending_.push_back({bytes[b], rows[b], columns[b]});
+  }
+}
+
+template <int D>
+void RigidHistory<D>::continue_files() {
+  csv_.clear();
+  for (size_t b = 0; b < pending_.size(); ++b)
+    csv_.emplace_back(path(*tracks_[b].body), pending_[b].columns, pending_[b].bytes, pending_[b].rows);
+  pending_.clear();
 }
 
 template <int D>

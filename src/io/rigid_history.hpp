@@ -13,6 +13,7 @@
 
 #include "fem/rigid_body.hpp"
 #include "io/csv_writer.hpp"
+#include "solver/state_visitor.hpp"
 #include "solver/simulation.hpp"
 
 namespace bastion {
@@ -28,8 +29,14 @@ std::vector<std::string> describe_rigid_bodies(const Simulation<D>& sim);
 template <int D>
 class RigidHistory {
  public:
-  /// Opens DIR/rigid_<name>.csv for every rigid body of `sim` (none: writes nothing).
-  RigidHistory(const std::string& dir, const Simulation<D>& sim);
+  /// Opens DIR/rigid_<name>.csv for every rigid body of `sim` (none: writes nothing). With
+  /// `resume` the files are left alone until visit_state() loads a checkpoint and continues them.
+  RigidHistory(const std::string& dir, const Simulation<D>& sim, bool resume = false);
+  /// Checkpoint state: the tracks (start motion, peak deceleration) and the files' lengths.
+  /// Loading checks that every file is there and long enough, and touches none of them;
+  /// continue_files() then cuts each back to its checkpointed length and appends from there.
+  void visit_state(StateVisitor& v);
+  void continue_files();
   /// One row per rigid body at sim.time; tracks the largest deceleration along the motion.
   void write_row();
   /// summary.json's "rigid_bodies" array.
@@ -42,9 +49,13 @@ class RigidHistory {
     double peak_decel = 0;  // largest -a . v0/|v0| (m/s2), 0 without initial motion
     double peak_time = 0;   // s
   };
+  std::string path(const RigidBody<D>& rb) const { return dir_ + "/rigid_" + rb.name() + ".csv"; }
+  std::string dir_;
   const Simulation<D>& sim_;
   std::vector<Track> tracks_;
   std::vector<io::CsvWriter> csv_;
+  struct FileState { long bytes; size_t rows, columns; };
+  std::vector<FileState> pending_;  // loaded from a checkpoint, applied by continue_files()
   bool started_ = false;
 };
 
