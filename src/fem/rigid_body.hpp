@@ -25,14 +25,22 @@
 // Scenario ([[rigid_bodies]] tables, model/build.cpp):
 //   name = "projectile"
 //   mesh = { type = "block", ... } | { type = "gmsh", file = "p.msh" }   (geometry/mesh_input.hpp)
-//     with material = "steel" (its reference density) or density = 7850.0 (kg/m3), or
+//     with material = "steel" (its reference density) or density = 7850.0 (kg/m3), and
+//     optionally mass = 532.5 (kg; kg/m planar 2D; whole ring axisymmetric: the mesh's mass,
+//     so a quarter model gives a quarter): the density is scaled uniformly to give it (a
+//     projectile whose outline is known but which is hollow or carries a charge), or
 //   points = [[x, y, (z,) m], ...]        point masses (kg; kg/m planar 2D)
 //   velocity = [vx, vy(, vz)]             m/s, of the centre
 //   angular_velocity = w (2D, rad/s about z) | [wx, wy, wz] (3D, world frame)
 //   translation_only = false              hold the orientation
 //   fixed_axes = "..."                    any of "x", "y", "z": hold the centre along these axes
-//   max_rotation_step = 0.05              rad per step (time-step limit), travel_fraction = 0.5
-//                                         (largest node travel per step / smallest element edge)
+//   max_rotation_step = 0.05              rad per step (time-step limit)
+//   travel_fraction = 0                   largest node travel per step / smallest element edge;
+//                                         0 (default): no travel limit. A rigid body does not
+//                                         deform, so its own edges set no step; the contact's
+//                                         stiffness and the SPH CFL bound the step where it meets
+//                                         particles (an ogive's crowded tip edges had set a step
+//                                         7x below the SPH one in the dam-head case).
 #include <array>
 #include <map>
 #include <memory>
@@ -54,7 +62,7 @@ struct RigidBodyOptions {
   std::array<bool, 3> fixed_axes{false, false, false};  // hold the centre along x, y, z
   bool axisymmetric = false;        // 2D only: translation along y only, per-radian masses
   double max_rotation_step = 0.05;  // rad
-  double travel_fraction = 0.5;     // node travel per step / smallest element edge
+  double travel_fraction = 0.0;     // node travel per step / smallest element edge (0: no limit)
 };
 
 template <int D>
@@ -84,6 +92,8 @@ class RigidBody final : public Body<D> {
   FeNodes<D> nodes;  // interactions add forces into nodes.f
 
   double mass() const { return mass_ * ring(); }           // kg (kg/m planar 2D), whole body
+  /// Whole body per nodes' units: 2 pi axisymmetric (per-radian nodes), else 1.
+  double ring_factor() const { return ring(); }
   const Vec<D>& center() const { return xc_; }
   const Vec<D>& velocity() const { return vc_; }
   /// Principal moments of inertia about the centre (kg m2; 2D: {0, 0, J_zz}), per the
@@ -96,6 +106,8 @@ class RigidBody final : public Body<D> {
   /// Angular momentum about the origin in the world frame (kg m2/s), whole body.
   Vec<3> angular_momentum() const;
   const Vec<D>& force() const { return force_; }   // last summed (nodes' units)
+  /// Acceleration of the centre from the last summed force (m/s2), held axes zeroed.
+  Vec<D> acceleration() const;
   const Vec<3>& torque() const { return torque_; }
   /// Rotation body -> world as a unit quaternion (w, x, y, z).
   const std::array<double, 4>& orientation() const { return q_; }

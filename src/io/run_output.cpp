@@ -32,7 +32,8 @@ void Listing::file_only(const std::string& text) {
 
 template <int D>
 RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listing, bool resume)
-    : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd", !resume), resume_(resume) {
+    : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd", !resume),
+      rigid_(dir, *model.sim, resume), resume_(resume) {
   if (resume) {  // the files exist; visit_state() opens them at the checkpoint's lengths
     for (const auto& g : model_.gauges) {
       gauge_path_.push_back(dir_ + "/gauge_" + g.name() + ".csv");
@@ -187,6 +188,7 @@ void RunOutput<D>::write_history() {
                sim.time, sim.dt, sim.cycle, e.kinetic, e.internal, e.hourglass, e.eroded, e.contact, e.external_work,
                e.total(), sim.energy_error(), m3[0], m3[1], m3[2], who.c_str());
   std::fflush(glstat_);
+  rigid_.write_row();
   if constexpr (D >= 2) {
     if (matsum_) matsum_->row(matsum_row(*model_.fe, sim.time));
     for (size_t g = 0; g < model_.fe_gauges.size(); ++g) {
@@ -257,6 +259,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
     elements += p.elements;
   }
   j["fe_parts"] = fe_parts;
+  j["rigid_bodies"] = rigid_.summary();
   j["elements"] = elements;
   if (wall_s > 0.0 && elements > 0) j["element_steps_per_second"] = static_cast<double>(elements) * sim.cycle / wall_s;
   const std::string tmp = dir_ + "/summary.json.tmp";

@@ -52,6 +52,7 @@ void RunOutput<D>::visit_state(StateVisitor& v) {
   v.array("files.bytes", bytes);
   v.array("files.rows", rows);
   v.array("files.columns", columns);
+  rigid_.visit_state(v);  // rigid_<name>.csv (io/rigid_history.hpp)
   if (!v.loading()) return;
 
   // Restart: entries back, files checked first (nothing is cut unless all are there), then cut.
