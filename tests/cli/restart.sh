@@ -18,7 +18,7 @@ cp "$src/tests/data/restart/mixed.toml" "$scen"
 pass=0; fail=0
 ok() { echo "ok   $*"; pass=$((pass + 1)); }
 bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-files="checkpoint.bcp glstat.csv matsum.csv gauge_centre.csv gauge_slab_mid.csv rigid_square.csv result.pvd particles_0004.vtp fe_0004.vtu rigid_square_0004.vtu"
+files="checkpoint.bcp glstat.csv matsum.csv rigid_square.csv gauge_centre.csv gauge_slab_mid.csv result.pvd particles_0004.vtp fe_0004.vtu rigid_square_0004.vtu"
 same() {  # same DIR1 DIR2: every final file byte-identical
   for f in $files; do
     [ -e "$1/$f" ] || { echo "  missing $1/$f"; return 1; }
