@@ -12,6 +12,21 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# `make test-sanitize` and `make fuzz` (one build, clang): every target with AddressSanitizer +
+# UndefinedBehaviorSanitizer; a UB report aborts (no recovery), so it cannot scroll by unnoticed.
+# With clang the code is also instrumented for libFuzzer (coverage only: the tests run as
+# usual) and the fuzz targets of tests/fuzz/ are built, so CI compiles one sanitizer build, not two.
+option(BASTION_SANITIZE "Build with -fsanitize=address,undefined (and the fuzz targets with clang)" OFF)
+if(BASTION_SANITIZE)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  else()
+    add_compile_options(-fsanitize=address,undefined)
+  endif()
+  add_compile_options(-fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -30,6 +45,14 @@ add_library(bastion_lib STATIC ${BASTION_SOURCES})
 target_include_directories(bastion_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bastion_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
   nlohmann_json::nlohmann_json Eigen3::Eigen)
+
+if(BASTION_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  foreach(target fuzz_scenario fuzz_gmsh)
+    add_executable(${target} tests/fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE bastion_lib)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(bastion ${APP_SOURCES})

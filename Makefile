@@ -4,7 +4,13 @@ JOBS ?= $(shell nproc)
 EXAMPLE ?= examples/sedov-2d.toml
 OUT ?= results/$(basename $(notdir $(EXAMPLE)))
 
-.PHONY: all deps configure build run test validate bench clean
+SAN_BUILD ?= build-san
+FUZZ_RUNS ?= 1000000
+# ASan: leaks are errors too; UBSan: a report stops the test (built -fno-sanitize-recover).
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
+          UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+.PHONY: all deps configure build run test san-configure test-sanitize fuzz fuzz-short validate bench clean
 
 all: build
 
@@ -24,6 +30,24 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -L default -j$(JOBS) --timeout 900
 
+# One clang-14 build with AddressSanitizer + UBSan (own folder) serves both: the default suite
+# (test-sanitize) and the libFuzzer targets (fuzz: the scenario reader through `bastion check`'s
+# path and the Gmsh reader, FUZZ_RUNS executions each, scripts/fuzz.sh); fuzz-short is CI's pass.
+san-configure:
+	@bash scripts/install-fuzz-deps.sh
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DBASTION_SANITIZE=ON >/dev/null
+
+test-sanitize: san-configure
+	@cmake --build $(SAN_BUILD) -j$(JOBS)
+	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -L default -j$(JOBS) --timeout 1800
+
+fuzz: san-configure
+	@cmake --build $(SAN_BUILD) -j$(JOBS) --target fuzz_scenario fuzz_gmsh
+	bash scripts/fuzz.sh $(SAN_BUILD) $(FUZZ_RUNS)
+
+fuzz-short:
+	@$(MAKE) --no-print-directory fuzz FUZZ_RUNS=3000
+
 validate: build
 	cd $(BUILD) && ctest --output-on-failure -L validate --timeout 3600
 
@@ -31,4 +55,4 @@ bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b; done
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD)

@@ -41,6 +41,10 @@ int run_dim(const Params& root, const RunArgs& args) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   RunOutput<D> out(args.out_dir, model, listing);
   out.set_estimates(scenario_estimates<D>(root, model));
+  // A stop (energy limit, time-step floor, NaN or negative volume: solver/simulation.hpp)
+  // writes the failed state first; a checkpoint writer would hook in here too.
+  sim.on_stop = [&](const NumericalError&) { out.write_last(); };
+  sim.on_note = [&](const std::string& note) { listing.file_only(note); };
   try {
     sim.initialize();
     out.write_history();
@@ -76,6 +80,8 @@ int run_dim(const Params& root, const RunArgs& args) {
     }
     progress.finish();
     out.write_history();
+    if (sim.dt_floor_erosions > 0)
+      listing.line(fmt::format("{} points eroded by the time-step floor (each listed in listing.txt)", sim.dt_floor_erosions));
     const double w = wall();
     out.write_summary(true, "", w);
     listing.line(fmt::format("{} cycles, t = {:.6e} s, wall {:.2f} s, energy error {:+.3e}", sim.cycle, sim.time, w,
@@ -86,9 +92,24 @@ int run_dim(const Params& root, const RunArgs& args) {
   } catch (const NumericalError& e) {
     fmt::print("\n");
     listing.line(fmt::format("error: {}", e.what()));
-    out.write_summary(false, e.what(), wall());
+    if (sim.dt_floor_erosions > 0)
+      listing.line(fmt::format("{} points eroded by the time-step floor (each listed in listing.txt)", sim.dt_floor_erosions));
+    try {
+      out.write_summary(false, e.what(), wall());
+    } catch (const OutputError& w) {
+      listing.line(fmt::format("warning: {}", w.what()));
+    }
     listing.line(fmt::format("ERROR TERMINATION: {}", e.what()));
     return 3;
+  } catch (const OutputError& e) {
+    // Disk full or a size limit: what was written before is complete (io/run_output.hpp).
+    fmt::print("\n");
+    try {
+      out.write_summary(false, e.what(), wall());
+    } catch (const OutputError&) {
+    }
+    listing.line(fmt::format("ERROR TERMINATION: output: {}", e.what()));
+    return 4;
   }
 }
 
@@ -156,7 +177,8 @@ template <int D> struct CheckF { static int go(const Params& r, const std::strin
 
 namespace {
 /// Read the scenario and run `body(root, dimension)`, turning errors into one message and an
-/// exit code: 2 bad input (nothing written), 3 numerical failure, 1 anything else.
+/// exit code: 2 bad input (nothing written), 3 numerical failure, 4 output could not be
+/// written (disk full), 1 anything else.
 template <class F>
 int guarded(const std::string& scenario, const char* numerical_prefix, F&& body) {
   try {
@@ -168,6 +190,12 @@ int guarded(const std::string& scenario, const char* numerical_prefix, F&& body)
   } catch (const NumericalError& e) {
     fmt::print(stderr, "{}{}\n", numerical_prefix, e.what());
     return 3;
+  } catch (const OutputError& e) {
+    fmt::print(stderr, "ERROR TERMINATION: output: {}\n", e.what());
+    return 4;
+  } catch (const std::filesystem::filesystem_error& e) {  // --out cannot be created
+    fmt::print(stderr, "ERROR TERMINATION: output: {}\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+
 namespace bastion {
 
 std::string SourceLoc::str() const {
@@ -18,5 +20,17 @@ InputError::InputError(const SourceLoc& where, const std::string& key, const std
 NumericalError::NumericalError(const std::string& what_failed, double time_s, const std::string& message)
     : std::runtime_error(fmt::format("{} at t = {:.6e} s: {}", what_failed, time_s, message)),
       time_(time_s) {}
+
+namespace {
+std::string output_message(const std::string& path, const std::string& message, int err) {
+  std::string s = fmt::format("cannot write '{}': {}", path, message);
+  if (err == ENOSPC || err == EFBIG || err == EDQUOT)
+    s += " (disk full or file size limit reached; the files written before this one are complete)";
+  return s;
+}
+}  // namespace
+
+OutputError::OutputError(const std::string& path, const std::string& message, int error_number)
+    : std::runtime_error(output_message(path, message, error_number)), errno_(error_number) {}
 
 }  // namespace bastion

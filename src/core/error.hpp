@@ -36,4 +36,17 @@ class NumericalError : public std::runtime_error {
   double time_;
 };
 
+/// An output file could not be written (disk full, file size limit, permissions). The message
+/// names the file and the system's reason; the files written before stay complete, because
+/// every output is written to a temporary name and renamed, or appended and cut back.
+class OutputError : public std::runtime_error {
+ public:
+  /// `error_number`: errno of the failed call (ENOSPC, EFBIG and EDQUOT add a hint), 0 if none.
+  OutputError(const std::string& path, const std::string& message, int error_number = 0);
+  int error_number() const { return errno_; }
+
+ private:
+  int errno_;
+};
+
 }  // namespace bastion

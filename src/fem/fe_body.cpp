@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "fem/fe_kernels.hpp"
+#include "solver/bad_points.hpp"
 
 namespace bastion {
 
@@ -30,15 +31,6 @@ inline double bulk_q(const BulkViscosity& bv, double rho, double l, double c, do
   return rho * l * (bv.quadratic * l * dkk * dkk - bv.linear * c * dkk);
 }
 
-/// Smallest-index reduction of an error found inside a parallel loop.
-struct FirstBad {
-  size_t index = kNone;
-  const char* what = "";
-  void offer(size_t i, const char* w) {
-#pragma omp critical(fe_first_bad)
-    if (i < index) { index = i; what = w; }
-  }
-};
 }  // namespace
 
 // ---- construction ------------------------------------------------------------------------
@@ -202,7 +194,7 @@ std::string FeBody<D>::describe(size_t block, size_t e) const {
 }
 
 template <int D>
-void FeBody<D>::bad_element(size_t block, size_t e, double time, const std::string& what) const {
+std::string FeBody<D>::node_positions(size_t block, size_t e) const {
   const FeBlock& b = blocks[block];
   const int npe = b.nodes_per();
   std::string xs;
@@ -211,8 +203,27 @@ void FeBody<D>::bad_element(size_t block, size_t e, double time, const std::stri
     xs += c ? "; " : "";
     for (int k = 0; k < D; ++k) xs += fmt::format("{}{:.6g}", k ? ", " : "", x[k]);
   }
+  return xs;
+}
+
+template <int D>
+void FeBody<D>::bad_element(size_t block, size_t e, double time, const std::string& what) const {
   throw NumericalError(fmt::format("{} of FE body {}", describe(block, e), name_), time,
-                       fmt::format("{}; nodes at [{}]", what, xs));
+                       fmt::format("{}; nodes at [{}]", what, node_positions(block, e)));
+}
+
+template <int D>
+void FeBody<D>::bad_elements(const BadPoints& bad, double time,
+                             const std::function<std::string(size_t, size_t)>& state) const {
+  // The worst element is the error's subject (with its nodes); the five worst are listed.
+  const auto& w = bad.worst().front();
+  const auto [wb, we] = locate(w.index);
+  const std::string list = bad.summary("element", [&](const BadPoints::Entry& en) {
+    const auto [bi, e] = locate(en.index);
+    return fmt::format("{}: {} ({})", describe(bi, e), en.what, state(bi, e));
+  });
+  throw NumericalError(fmt::format("{} of FE body {}", describe(wb, we), name_), time,
+                       fmt::format("{} ({}); nodes at [{}]; {}", w.what, state(wb, we), node_positions(wb, we), list));
 }
 
 // ---- leapfrog ------------------------------------------------------------------------------
@@ -240,11 +251,12 @@ void FeBody<D>::prepare(double time) {
 
 template <int D>
 void FeBody<D>::rates(double dt) {
+  BadPoints bad;  // over all blocks, by global element number
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
     const size_t ne = b.size();
     const int* conn = b.conn.data();
-    FirstBad bad;
+    const size_t g0 = b.global_offset;
     if (b.type == ElementType::Quad4) {
       if constexpr (D == 2) {
         const bool axi = opt_.axisymmetric;
@@ -258,7 +270,11 @@ void FeBody<D>::rates(double dt) {
             vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1];
           }
           const fe::QuadGeom g = fe::quad_geometry(x, y);
-          if (!(g.area > 0.0)) { bad.offer(e, "negative or zero area (inverted element)"); continue; }
+          if (!(g.area > 0.0)) {  // vol keeps the signed area for the message and the last output
+            b.vol[e] = g.area;
+            bad.offer(g0 + e, BadPoints::below_zero(g.area), "negative or zero area (inverted element)");
+            continue;
+          }
           // L_ij = (1/A) sum_I v_iI B_jI [FB81 Eq. 18]; axisymmetric hoop rate v_r/r at the centre.
           const double ia = 1.0 / g.area;
           Mat3 L;
@@ -291,7 +307,11 @@ void FeBody<D>::rates(double dt) {
             vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1]; vz[c] = nodes.v[n][2];
           }
           const fe::HexGeom g = fe::hex_geometry(x, y, z, false);
-          if (!(g.vol > 0.0)) { bad.offer(e, "negative or zero volume (inverted element)"); continue; }
+          if (!(g.vol > 0.0)) {
+            b.vol[e] = g.vol;
+            bad.offer(g0 + e, BadPoints::below_zero(g.vol), "negative or zero volume (inverted element)");
+            continue;
+          }
           const double iv = 1.0 / g.vol;
           Mat3 L;
           for (int j = 0; j < 3; ++j) {
@@ -313,7 +333,11 @@ void FeBody<D>::rates(double dt) {
         const int n1 = conn[2 * e], n2 = conn[2 * e + 1];
         const Vec<D> dx = nodes.x[n2] - nodes.x[n1];
         const double l = norm(dx);
-        if (!(l > 0.0)) { bad.offer(e, "zero length truss"); continue; }
+        if (!(l > 0.0)) {
+          b.vol[e] = l;
+          bad.offer(g0 + e, BadPoints::below_zero(l), "zero length truss");
+          continue;
+        }
         Mat3 L;
         L(0, 0) = dot(nodes.v[n2] - nodes.v[n1], dx) / (l * l);
         b.L[e] = L;
@@ -321,8 +345,12 @@ void FeBody<D>::rates(double dt) {
         b.length[e] = l;
       }
     }
-    if (bad.index != kNone) bad_element(bi, bad.index, time_, bad.what);
   }
+  if (!bad.empty())
+    bad_elements(bad, time_, [&](size_t bi, size_t e) {
+      const char* q = blocks[bi].type == ElementType::Quad4 ? "area" : blocks[bi].type == ElementType::Hex8 ? "volume" : "length";
+      return fmt::format("{} {:.6g}", q, blocks[bi].vol[e]);
+    });
 }
 
 // ---- material update: the one material-point update, one point per element -------------------
@@ -680,7 +708,7 @@ void FeBody<D>::stable_dt(StepLimit& limit) const {
       const double dt = opt_.cfl * l / denom;
       if (dt < best) { best = dt; who = e; }
     }
-    if (who != kNone) limit.consider_lazy(best, [&] { return describe(bi, who); });
+    if (who != kNone) limit.consider_lazy(best, [&] { return describe(bi, who); }, b.global_offset + who);
   }
 }
 
@@ -754,25 +782,44 @@ Vec<D> FeBody<D>::momentum() const {
 }
 
 template <int D>
+bool FeBody<D>::erode_point(size_t index, double time) {
+  if (index >= element_count()) return false;
+  const auto [bi, e] = locate(index);
+  FeBlock& b = blocks[bi];
+  if (b.pt.status[e] & kEroded) return false;
+  // As an element eroded by its material (update_materials): no stress, no bulk viscosity.
+  b.pt.status[e] |= kEroded;
+  b.pt.s[e] = Sym3{};
+  b.pt.p[e] = 0.0;
+  b.q[e] = 0.0;
+  if (b.type == ElementType::Truss2) b.axial[e] = 0.0;
+  erode_bookkeeping({{bi, e}});
+  return true;
+}
+
+template <int D>
 void FeBody<D>::check_state(double time) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  BadPoints bad;
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
-    FirstBad bad;
-    const size_t ne = b.size();
+    const size_t ne = b.size(), g0 = b.global_offset;
 #pragma omp parallel for schedule(static)
     for (size_t e = 0; e < ne; ++e) {
       if (b.pt.status[e] & kEroded) continue;
-      if (!std::isfinite(b.pt.rho[e]) || b.pt.rho[e] <= 0.0) bad.offer(e, "density is not finite and positive");
-      else if (!std::isfinite(b.pt.e[e])) bad.offer(e, "specific internal energy is not finite");
-      else if (!std::isfinite(b.pt.p[e])) bad.offer(e, "pressure is not finite");
+      const double rho = b.pt.rho[e];
+      if (!(std::isfinite(rho) && rho > 0.0)) bad.offer(g0 + e, BadPoints::below_zero(rho), "density is not finite and positive");
+      else if (!std::isfinite(b.pt.e[e])) bad.offer(g0 + e, kInf, "specific internal energy is not finite");
+      else if (!std::isfinite(b.pt.p[e])) bad.offer(g0 + e, kInf, "pressure is not finite");
       else if (!std::isfinite(b.pt.s[e][0] + b.pt.s[e][1] + b.pt.s[e][2] + b.pt.s[e][3] + b.pt.s[e][4] + b.pt.s[e][5]))
-        bad.offer(e, "deviatoric stress is not finite");
+        bad.offer(g0 + e, kInf, "deviatoric stress is not finite");
     }
-    if (bad.index != kNone)
-      bad_element(bi, bad.index, time,
-                  fmt::format("{} (rho = {:.6g}, e = {:.6g}, p = {:.6g})", bad.what, b.pt.rho[bad.index],
-                              b.pt.e[bad.index], b.pt.p[bad.index]));
   }
+  if (!bad.empty())
+    bad_elements(bad, time, [&](size_t bi, size_t e) {
+      const FeBlock& b = blocks[bi];
+      return fmt::format("rho = {:.6g}, e = {:.6g}, p = {:.6g}", b.pt.rho[e], b.pt.e[e], b.pt.p[e]);
+    });
   size_t bad_node = kNone;
   for (size_t i = 0; i < nodes.size(); ++i) {
     bool ok = true;

@@ -35,6 +35,7 @@
 // whole body (times 2 pi) so they add up with the SPH system's.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -46,6 +47,7 @@
 #include "geometry/mesh.hpp"
 #include "materials/material.hpp"
 #include "materials/point_arrays.hpp"
+#include "solver/bad_points.hpp"
 #include "solver/body.hpp"
 
 namespace bastion {
@@ -120,6 +122,9 @@ class FeBody final : public Body<D> {
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;
+  /// Erodes global element `index` (StepLimit::index of stable_dt): no stress, no force; its
+  /// internal energy and the kinetic energy of nodes left without live elements count as eroded.
+  bool erode_point(size_t index, double time) override;
 
   // ---- data (public, structure of arrays; boundaries act on nodes) -----------------------
   FeNodes<D> nodes;
@@ -165,6 +170,11 @@ class FeBody final : public Body<D> {
   void update_truss(FeBlock& b, size_t e, double dt);
   void erode_bookkeeping(const std::vector<std::pair<size_t, size_t>>& newly_eroded);
   [[noreturn]] void bad_element(size_t block, size_t e, double time, const std::string& what) const;
+  /// Stop naming the worst element (with its nodes) and listing the five worst; state(block, e)
+  /// describes one element's offending values.
+  [[noreturn]] void bad_elements(const BadPoints& bad, double time,
+                                 const std::function<std::string(size_t, size_t)>& state) const;
+  std::string node_positions(size_t block, size_t e) const;
 
   std::string name_;
   FeOptions opt_;

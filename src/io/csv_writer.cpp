@@ -1,11 +1,15 @@
 #include "io/csv_writer.hpp"
 
+#include <stdio_ext.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 #include <utility>
 
 #include "bastion_version.hpp"
+#include "core/error.hpp"
 
 namespace bastion::io {
 
@@ -18,7 +22,7 @@ CsvWriter::CsvWriter(const std::string& path, const std::string& title, const st
       throw std::invalid_argument("csv: " + path + ": column name '" + c +
                                   "' holds a comma or a line break");
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  if (!file_) throw OutputError(path, std::strerror(errno), errno);
   std::string head = "# " + title + "; units: " + units + "; bastion " + BASTION_VERSION + "\n";
   for (std::size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
   head += '\n';
@@ -70,9 +74,18 @@ void CsvWriter::row(std::span<const double> values) {
   ++rows_;
 }
 
-void CsvWriter::put(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0)
-    throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(errno));
+void CsvWriter::put(const std::string& text) { append_whole(file_, path_, text); }
+
+void append_whole(std::FILE* f, const std::string& path, const std::string& text) {
+  const long at = std::ftell(f);
+  if (std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0) return;
+  const int err = errno;
+  // Drop the unwritten rest from stdio's buffer and cut the partial text off the file, so the
+  // file ends where the last complete write ended.
+  __fpurge(f);
+  std::clearerr(f);
+  if (at >= 0 && ::ftruncate(::fileno(f), at) == 0) std::fseek(f, at, SEEK_SET);
+  throw OutputError(path, std::strerror(err), err);
 }
 
 }  // namespace bastion::io

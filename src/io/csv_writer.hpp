@@ -6,7 +6,8 @@
 //   0.0000000000e+00,1.0000000000e-07,0.0000000000e+00
 //
 // Values are printed with %.10e (11 significant digits). Each row is flushed as it is written,
-// so the file can be read (plotted, tailed) while the run goes on.
+// so the file can be read (plotted, tailed) while the run goes on. A row that cannot be written
+// whole (disk full) is cut off again, so the file always ends with a complete row.
 #include <cstdio>
 #include <initializer_list>
 #include <span>
@@ -15,10 +16,14 @@
 
 namespace bastion::io {
 
+/// Appends `text` to `f` and flushes; if that fails the file is truncated back to where it was
+/// and OutputError names `path` and the reason. For every file a run appends to.
+void append_whole(std::FILE* f, const std::string& path, const std::string& text);
+
 class CsvWriter {
  public:
   /// Creates (truncates) `path` and writes the comment line and the header row.
-  /// Throws std::runtime_error naming the path if it cannot be opened or written, and
+  /// Throws OutputError (a std::runtime_error) naming the path if it cannot be opened or written, and
   /// std::invalid_argument for no columns or a column name holding ',' or a newline.
   CsvWriter(const std::string& path, const std::string& title, const std::string& units,
             const std::vector<std::string>& columns);

@@ -3,19 +3,22 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <cstring>
 #include <set>
 
 #include "bastion_version.hpp"
+#include "core/error.hpp"
 #include "fem/fe_output.hpp"
 #include "fem/rigid_body.hpp"
 #include "io/vtk_writer.hpp"
 
 namespace bastion {
 
-Listing::Listing(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {}
+Listing::Listing(const std::string& path) : path_(path), f_(std::fopen(path.c_str(), "w")) {
+  if (!f_) throw OutputError(path, std::strerror(errno), errno);
+}
 Listing::~Listing() {
   if (f_) std::fclose(f_);
 }
@@ -25,21 +28,28 @@ void Listing::line(const std::string& text) {
   file_only(text);
 }
 void Listing::file_only(const std::string& text) {
-  if (!f_) return;
-  std::fputs((text + "\n").c_str(), f_);
-  std::fflush(f_);
+  // Never throws: the listing carries the error messages. After the first failed line (disk
+  // full) it says so once on stderr and stops writing; the lines before stay in the file.
+  if (!f_ || failed_) return;
+  try {
+    io::append_whole(f_, path_, text + "\n");
+  } catch (const OutputError& e) {
+    failed_ = true;
+    std::fprintf(stderr, "warning: %s; the listing goes on on stdout only\n", e.what());
+  }
 }
 
 template <int D>
 RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listing)
     : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd") {
   glstat_ = std::fopen((dir_ + "/glstat.csv").c_str(), "w");
-  if (!glstat_) throw std::runtime_error("cannot write " + dir_ + "/glstat.csv");
-  std::fprintf(glstat_,
-               "# global statistics; units: s, J (J/m in planar 2D, J/m2 in 1D, full 3D energy axisymmetric); bastion %s\n"
-               "time,dt,cycle,kinetic,internal,hourglass,eroded,contact,external_work,total,energy_error,"
-               "momentum_x,momentum_y,momentum_z,dt_controller\n",
-               BASTION_VERSION);
+  if (!glstat_) throw OutputError(dir_ + "/glstat.csv", std::strerror(errno), errno);
+  io::append_whole(glstat_, dir_ + "/glstat.csv",
+                   fmt::format("# global statistics; units: s, J (J/m in planar 2D, J/m2 in 1D, full 3D energy "
+                               "axisymmetric); bastion {}\n"
+                               "time,dt,cycle,kinetic,internal,hourglass,eroded,contact,external_work,total,"
+                               "energy_error,momentum_x,momentum_y,momentum_z,dt_controller\n",
+                               BASTION_VERSION));
   std::string units;
   for (const auto& u : gauge_quantity_units()) units += (units.empty() ? "" : " ") + u;
   std::vector<std::string> cols{"time"};
@@ -77,6 +87,7 @@ template <int D>
 void RunOutput<D>::write_fields() {
   const auto& sim = *model_.sim;
   const int frame = frames_++;
+  last_field_time_ = sim.time;
   if constexpr (D >= 2) {
     if (model_.fe) {
       const std::string file = fmt::format("fe_{:04d}.vtu", frame);
@@ -173,10 +184,11 @@ void RunOutput<D>::write_history() {
   std::string who = sim.limit.what;
   for (auto& ch : who)
     if (ch == ',') ch = ';';
-  std::fprintf(glstat_, "%.10e,%.10e,%ld,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,\"%s\"\n",
-               sim.time, sim.dt, sim.cycle, e.kinetic, e.internal, e.hourglass, e.eroded, e.contact, e.external_work,
-               e.total(), sim.energy_error(), m3[0], m3[1], m3[2], who.c_str());
-  std::fflush(glstat_);
+  char row[512];
+  std::snprintf(row, sizeof row, "%.10e,%.10e,%ld,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,",
+                sim.time, sim.dt, sim.cycle, e.kinetic, e.internal, e.hourglass, e.eroded, e.contact, e.external_work,
+                e.total(), sim.energy_error(), m3[0], m3[1], m3[2]);
+  io::append_whole(glstat_, dir_ + "/glstat.csv", std::string(row) + "\"" + who + "\"\n");
   if constexpr (D >= 2) {
     if (matsum_) matsum_->row(matsum_row(*model_.fe, sim.time));
     for (size_t g = 0; g < model_.fe_gauges.size(); ++g) {
@@ -249,12 +261,23 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   j["fe_parts"] = fe_parts;
   j["elements"] = elements;
   if (wall_s > 0.0 && elements > 0) j["element_steps_per_second"] = static_cast<double>(elements) * sim.cycle / wall_s;
-  const std::string tmp = dir_ + "/summary.json.tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
+  const std::string text = j.dump(2) + "\n";
+  vtk::write_file_atomically(dir_ + "/summary.json", [&](std::FILE* f) {
+    if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) throw std::runtime_error(std::strerror(errno));
+  });
+}
+
+template <int D>
+void RunOutput<D>::write_last() {
+  // The state the run stopped in: one more history row and, unless fields were written at
+  // this very time, one more field output. Output failures are listed, not thrown: the stop's
+  // own message comes next.
+  try {
+    write_history();
+    if (model_.sim->time != last_field_time_) write_fields();
+  } catch (const std::exception& e) {
+    listing_.line(fmt::format("warning: last output not written: {}", e.what()));
   }
-  std::filesystem::rename(tmp, dir_ + "/summary.json");
 }
 
 template class RunOutput<1>;

@@ -1,8 +1,11 @@
 #pragma once
 // Everything a run writes under --out DIR: result.pvd + one .vtp (particles, part 0) and one .vtu
 // (the FE body, part 1; fem/fe_output.hpp) per output time, glstat.csv, matsum.csv (FE parts),
-// gauge_<name>.csv, summary.json and listing.txt. Files are flushed as they grow and the .pvd
-// is rewritten atomically, so a run that dies leaves readable output up to its last good step.
+// gauge_<name>.csv, summary.json and listing.txt. Whole files (.vtp, .vtu, .pvd, summary.json)
+// are written to a temporary name and renamed; appended files (the .csv, listing.txt) are
+// flushed row by row and cut back to their last whole row when a write fails. So a run killed
+// or out of disk mid-write leaves every earlier file readable; a failed write throws
+// OutputError (core/error.hpp) naming the file and the reason.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -16,16 +19,20 @@
 
 namespace bastion {
 
-/// Listing: messages to stdout and DIR/listing.txt.
+/// Listing: messages to stdout and DIR/listing.txt (never throws once open: see file_only).
 class Listing {
  public:
   explicit Listing(const std::string& path);
+  Listing(const Listing&) = delete;
+  Listing& operator=(const Listing&) = delete;
   ~Listing();
   void line(const std::string& text);  // to both
   void file_only(const std::string& text);
 
  private:
+  std::string path_;
   std::FILE* f_ = nullptr;
+  bool failed_ = false;
 };
 
 template <int D>
@@ -43,6 +50,8 @@ class RunOutput {
   void write_history();
   /// Engineering estimates to list in summary.json beside the run's own results.
   void set_estimates(std::vector<EstimateLine> lines) { estimates_ = std::move(lines); }
+  /// At a stop: a history row and the fields of the failed state (see Simulation::on_stop).
+  void write_last();
   /// summary.json; status "normal" or the error text.
   void write_summary(bool normal, const std::string& message, double wall_s);
   const std::string& dir() const { return dir_; }
@@ -60,6 +69,7 @@ class RunOutput {
   std::vector<std::vector<double>> gauge_peak_time_;
   std::vector<EstimateLine> estimates_;
   int frames_ = 0;
+  double last_field_time_ = -1.0;  // s; time of the last write_fields
 };
 
 }  // namespace bastion

@@ -7,10 +7,13 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <stdio_ext.h>
 #include <limits>
 #include <set>
 #include <stdexcept>
 #include <string_view>
+
+#include "core/error.hpp"
 
 namespace bastion::vtk {
 
@@ -233,9 +236,7 @@ void points_section(VtkFileBuilder& b, const std::vector<std::array<double, 3>>&
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f)
-    throw std::runtime_error("cannot write '" + path + "': cannot open '" + tmp +
-                             "': " + std::strerror(errno));
+  if (!f) throw OutputError(path, "cannot open '" + tmp + "': " + std::strerror(errno), errno);
   std::vector<char> buffer(std::size_t(1) << 20);
   std::setvbuf(f, buffer.data(), _IOFBF, buffer.size());
   try {
@@ -247,9 +248,13 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     if (std::fclose(g) != 0) io_failure("close failed");
     if (std::rename(tmp.c_str(), path.c_str()) != 0) io_failure("rename failed");
   } catch (const std::exception& e) {
-    if (f) std::fclose(f);
+    const int err = errno;  // of the call that failed (before fclose/remove below)
+    if (f) {
+      __fpurge(f);  // drop what could not be written, or fclose would try again
+      std::fclose(f);
+    }
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + e.what());
+    throw OutputError(path, e.what(), err);
   }
 }
 

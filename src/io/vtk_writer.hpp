@@ -78,7 +78,7 @@ void write_vtu(const std::string& path, const std::vector<std::array<double, 3>>
 
 /// Writes a file atomically: `write` fills `path + ".tmp"` (an open binary FILE*), which is
 /// then flushed, fsync'ed, closed and renamed onto `path`. On any failure the .tmp file is
-/// removed and std::runtime_error names the path. Shared by the VTK, PVD and other writers.
+/// removed and OutputError (a std::runtime_error) names the path and the reason. Shared by the VTK, PVD and other writers.
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write);
 
 /// Escapes & < > " ' for an XML attribute value.

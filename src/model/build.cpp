@@ -40,6 +40,13 @@ RunControls read_run(const Params& r) {
   c.dt_growth = r.number_in("time_step_growth", 1.1, 1.0, 10.0);
   c.max_cycles = r.integer("max_cycles", 0, 0, std::numeric_limits<int>::max());
   c.energy_warning = r.number_in("energy_error_warning", 0.05, 0.0, kInf);
+  // Wrap-up criteria as AUTODYN's: stop when the relative energy error since the reference
+  // cycle exceeds the limit (0 = never); below min_time_step stop, or erode the controlling point.
+  c.energy_limit = r.number_in("energy_error_limit", 0.05, 0.0, kInf);
+  c.energy_reference_cycle = r.integer("energy_reference_cycle", 0, 0, std::numeric_limits<int>::max());
+  c.dt_floor_action = r.choice("min_time_step_action", "stop", {"stop", "erode"}) == "erode"
+                          ? RunControls::DtFloorAction::Erode
+                          : RunControls::DtFloorAction::Stop;
   return c;
 }
 

@@ -2,6 +2,7 @@
 // Body: something with integrable state (SPH particle system, FE mesh, rigid body). The time
 // loop (solver/simulation.hpp) calls these stages in a fixed order; each body owns its own
 // internal physics. Forces between bodies live in Interaction objects (solver/interaction.hpp).
+#include <cstddef>
 #include <limits>
 #include <string>
 
@@ -9,16 +10,21 @@
 
 namespace bastion {
 
-/// Where the stable time step comes from (for glstat.csv and error messages).
+/// Where the stable time step comes from (for glstat.csv and error messages). `index` is the
+/// body's own number of the controlling point (particle or element), so that the time-step floor
+/// can erode it (Body::erode_point); npos when the limit is not one erodible point.
 struct StepLimit {
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
   double dt = std::numeric_limits<double>::infinity();  // s
   std::string what;                                      // e.g. "particle 1234 (body charge)"
-  void consider(double candidate, const std::string& who) {
-    if (candidate < dt) { dt = candidate; what = who; }
+  std::size_t index = npos;
+  int body = -1;  // set by Simulation: position in Simulation::bodies(), -1 = an interaction
+  void consider(double candidate, const std::string& who, std::size_t point = npos) {
+    if (candidate < dt) { dt = candidate; what = who; index = point; }
   }
   template <class F>  // lazy label: only formatted when it wins
-  void consider_lazy(double candidate, F&& who) {
-    if (candidate < dt) { dt = candidate; what = who(); }
+  void consider_lazy(double candidate, F&& who, std::size_t point = npos) {
+    if (candidate < dt) { dt = candidate; what = who(); index = point; }
   }
 };
 
@@ -61,6 +67,10 @@ class Body {
   virtual Vec<D> momentum() const = 0;
   /// Throws NumericalError naming the point when the state is not finite or physical.
   virtual void check_state(double time) const {}
+  /// Takes point `index` (as set in StepLimit::index by stable_dt) out of the calculation, its
+  /// kinetic and internal energy then booked as eroded; false when this body cannot do that.
+  /// Used by the time-step floor's "erode" action (solver/simulation.hpp).
+  virtual bool erode_point(std::size_t index, double time) { return false; }
 };
 
 }  // namespace bastion

@@ -18,7 +18,23 @@ std::vector<Body<D>*> Simulation<D>::bodies() const {
 }
 
 template <int D>
+template <class F>
+void Simulation<D>::guarded(F&& f) {
+  try {
+    f();
+  } catch (const NumericalError& e) {
+    if (on_stop) on_stop(e);
+    throw;
+  }
+}
+
+template <int D>
 void Simulation<D>::initialize() {
+  guarded([&] { initialize_unguarded(); });
+}
+
+template <int D>
+void Simulation<D>::initialize_unguarded() {
   if (sph) sph->initialize(time);
   for (auto& b : other_bodies) {
     b->prepare(time);
@@ -34,12 +50,21 @@ void Simulation<D>::initialize() {
   const EnergyReport e = energy();
   e0_ = e.total();
   e_scale_ = std::max(std::abs(e0_), std::abs(e.kinetic) + std::abs(e.internal));
+  if (run.energy_reference_cycle <= cycle) {
+    have_ref_ = true;
+    e_ref_ = e.total() - e.external_work;
+  }
   compute_dt();
   if (run.dt_initial > 0.0) dt = std::min(dt, run.dt_initial);
 }
 
 template <int D>
 void Simulation<D>::step() {
+  guarded([&] { step_unguarded(); });
+}
+
+template <int D>
+void Simulation<D>::step_unguarded() {
   const auto all = bodies();
   const double h = 0.5 * dt;
   for (auto* b : all) b->kick(h);
@@ -56,9 +81,30 @@ void Simulation<D>::step() {
   for (auto* b : all) b->kick(h);
   for (auto& i : interactions) i->end_step(*this, dt);
   ++cycle;
+  check_energy();
   const double dt_old = dt;
   compute_dt();
   dt = std::min(dt, run.dt_growth * dt_old);
+}
+
+template <int D>
+void Simulation<D>::check_energy() {
+  if (!have_ref_ && cycle >= run.energy_reference_cycle) {
+    const EnergyReport e = energy();
+    have_ref_ = true;
+    e_ref_ = e.total() - e.external_work;
+    return;
+  }
+  if (run.energy_limit <= 0.0 || !have_ref_) return;
+  const double err = energy_error_since_reference();
+  if (!(std::abs(err) <= run.energy_limit)) {
+    const EnergyReport e = energy();
+    throw NumericalError(
+        "energy balance", time,
+        fmt::format("relative energy error {:+.4e} since cycle {} exceeds energy_error_limit {:.4e} "
+                    "(total {:.6e} J, external work {:.6e} J, reference total - work {:.6e} J, cycle {})",
+                    err, run.energy_reference_cycle, run.energy_limit, e.total(), e.external_work, e_ref_, cycle));
+  }
 }
 
 template <int D>
@@ -73,19 +119,48 @@ void Simulation<D>::advance_to(double t_end) {
 
 template <int D>
 void Simulation<D>::compute_dt() {
-  StepLimit lim;
-  for (auto* b : bodies()) b->stable_dt(lim);
-  for (const auto& i : interactions) i->stable_dt(*this, lim);
-  if (!std::isfinite(lim.dt)) throw NumericalError("time step", time, "no body or interaction limits the time step");
-  if (run.dt_max > 0.0 && run.dt_max < lim.dt) lim = StepLimit{run.dt_max, "dt_max"};
-  if (lim.dt < run.dt_min)
-    throw NumericalError(lim.what, time,
-                         fmt::format("time step collapsed: stable dt {:.4e} s < min_time_step {:.4e} s", lim.dt,
-                                     run.dt_min));
-  limit = lim;
-  dt = lim.dt;
-  // Land exactly on the end time.
-  if (run.end_time > time && time + dt > run.end_time) dt = run.end_time - time;
+  const auto all = bodies();
+  for (int eroded = 0;; ++eroded) {
+    StepLimit lim;
+    for (size_t k = 0; k < all.size(); ++k) {
+      const double before = lim.dt;
+      all[k]->stable_dt(lim);
+      if (lim.dt < before) lim.body = static_cast<int>(k);
+    }
+    for (const auto& i : interactions) {
+      const double before = lim.dt;
+      i->stable_dt(*this, lim);
+      if (lim.dt < before) lim.body = -1;
+    }
+    if (!std::isfinite(lim.dt)) throw NumericalError("time step", time, "no body or interaction limits the time step");
+    if (run.dt_max > 0.0 && run.dt_max < lim.dt) lim = StepLimit{run.dt_max, "dt_max"};
+    if (lim.dt < run.dt_min) {
+      // Erode: the controlling point leaves the calculation (its energy booked as eroded) and
+      // the step is found again; points of interactions (contacts) cannot be eroded.
+      const bool erode = run.dt_floor_action == RunControls::DtFloorAction::Erode;
+      if (erode && eroded < run.max_erosions_per_cycle && lim.body >= 0 && lim.index != StepLimit::npos &&
+          all[lim.body]->erode_point(lim.index, time)) {
+        ++dt_floor_erosions;
+        if (on_note)
+          on_note(fmt::format("t = {:.6e} s, cycle {}: {} eroded: stable dt {:.4e} s < min_time_step {:.4e} s",
+                              time, cycle, lim.what, lim.dt, run.dt_min));
+        continue;
+      }
+      std::string why;
+      if (erode)
+        why = eroded >= run.max_erosions_per_cycle
+                  ? fmt::format(" after eroding {} points this cycle", eroded)
+                  : "; it cannot be eroded (not a particle or element)";
+      throw NumericalError(lim.what, time,
+                           fmt::format("time step collapsed: stable dt {:.4e} s < min_time_step {:.4e} s{}", lim.dt,
+                                       run.dt_min, why));
+    }
+    limit = lim;
+    dt = lim.dt;
+    // Land exactly on the end time.
+    if (run.end_time > time && time + dt > run.end_time) dt = run.end_time - time;
+    return;
+  }
 }
 
 template <int D>
@@ -109,6 +184,15 @@ double Simulation<D>::energy_error() const {
   e_scale_ = std::max(e_scale_, std::abs(e.kinetic) + std::abs(e.internal));
   const double scale = std::max(e_scale_, 1e-300);
   return (e.total() - e0_ - e.external_work) / scale;
+}
+
+template <int D>
+double Simulation<D>::energy_error_since_reference() const {
+  if (!have_ref_) return 0.0;
+  const EnergyReport e = energy();
+  e_scale_ = std::max(e_scale_, std::abs(e.kinetic) + std::abs(e.internal));
+  const double scale = std::max(e_scale_, 1e-300);
+  return (e.total() - e.external_work - e_ref_) / scale;
 }
 
 template class Simulation<1>;

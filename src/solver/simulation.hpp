@@ -5,11 +5,16 @@
 //   2 drift x by dt            6 constraints
 //   3 prepare (neighbours)     7 kick v by dt/2
 //   4 rates, material update   8 next stable dt
+// After each step it checks the stops a long run needs (AUTODYN's wrap-up criteria): the
+// energy error against run.energy_limit and the stable step against run.dt_min, whose action
+// is to stop or to erode the point that controls the step; bodies stop on NaN or negative
+// volume themselves (Body::check_state). Every stop is a NumericalError; on_stop sees it first.
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "solver/body.hpp"
 #include "solver/interaction.hpp"
 #include "sph/sph_system.hpp"
@@ -24,10 +29,15 @@ struct RunControls {
   double cfl = 0.3;
   double dt_initial = 0.0;       // s; 0 = from the stable step
   double dt_max = 0.0;           // s; 0 = none
-  double dt_min = 0.0;           // s; a smaller stable step stops the run
+  double dt_min = 0.0;           // s; a smaller stable step stops the run, or erodes (below)
+  enum class DtFloorAction { Stop, Erode };
+  DtFloorAction dt_floor_action = DtFloorAction::Stop;
+  int max_erosions_per_cycle = 100;  // Erode: more points than this below dt_min in one cycle stop the run
   double dt_growth = 1.1;        // largest dt_new / dt_old
   long max_cycles = 0;           // 0 = no limit
   double energy_warning = 0.05;  // relative energy error that triggers a warning
+  double energy_limit = 0.05;    // relative energy error since the reference cycle that stops the run (0: off)
+  long energy_reference_cycle = 0;  // cycle whose energy is the reference of energy_limit
 };
 
 template <int D>
@@ -52,17 +62,36 @@ class Simulation {
   /// Steps until `t_end` (or run.end_time when t_end < 0), no output. For tests and tools.
   void advance_to(double t_end = -1.0);
 
+  /// Called with the error before any stop propagates out of initialize() or step(), while the
+  /// state is still the failed one: the run writes its last output here (app/run_command.cpp),
+  /// and a checkpoint writer can hook in beside it. Must not throw NumericalError itself.
+  std::function<void(const NumericalError&)> on_stop;
+  /// Notes worth a line in the listing (points eroded by the time-step floor).
+  std::function<void(const std::string&)> on_note;
+  /// Points eroded by the time-step floor so far.
+  long dt_floor_erosions = 0;
+
   std::vector<Body<D>*> bodies() const;
   EnergyReport energy() const;
   Vec<D> momentum() const;
   double initial_energy() const { return e0_; }
   /// (E - E0 - W_ext) / max(|E0|, largest kinetic + internal magnitude seen).
   double energy_error() const;
+  /// The same measured from the reference cycle: (E - W_ext - (E - W_ext)_ref) / scale, scale
+  /// as energy_error()'s; 0 before the reference cycle. This is what run.energy_limit bounds.
+  double energy_error_since_reference() const;
 
  private:
+  void initialize_unguarded();
+  void step_unguarded();
   void compute_dt();
+  void check_energy();
+  template <class F>
+  void guarded(F&& f);
   double e0_ = 0.0;
   mutable double e_scale_ = 0.0;
+  bool have_ref_ = false;
+  double e_ref_ = 0.0;  // E - W_ext at the reference cycle, J
 };
 
 }  // namespace bastion

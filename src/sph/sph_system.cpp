@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "solver/bad_points.hpp"
 
 namespace bastion {
 
@@ -701,7 +702,7 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
     if (amag > 0.0) dt = std::min(dt, opt_.cfl * std::sqrt(p.h[i] / amag));
     if (dt < best) { best = dt; who = i; }
   }
-  if (who < n) limit.consider_lazy(best, [&] { return describe(who); });
+  if (who < n) limit.consider_lazy(best, [&] { return describe(who); }, who);
 }
 
 template <int D>
@@ -725,29 +726,45 @@ Vec<D> SphSystem<D>::momentum() const {
 
 template <int D>
 void SphSystem<D>::check_state(double time) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Every bad particle is counted; the message names the five worst (non-finite values first,
+  // then the most negative density or h), the error itself the worst one.
   const size_t n = p.n_real;
-  size_t bad = n;
-  const char* what = "";
+  BadPoints bad;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
-    const char* w = nullptr;
-    if (!std::isfinite(p.pt.rho[i]) || p.pt.rho[i] <= 0.0) w = "density is not finite and positive";
-    else if (!std::isfinite(p.pt.e[i])) w = "specific internal energy is not finite";
-    else if (!std::isfinite(p.pt.p[i])) w = "pressure is not finite";
-    else if (!std::isfinite(p.h[i]) || p.h[i] <= 0.0) w = "smoothing length collapsed";
+    const double rho = p.pt.rho[i], h = p.h[i];
+    if (!(std::isfinite(rho) && rho > 0.0)) bad.offer(i, BadPoints::below_zero(rho), "density is not finite and positive");
+    else if (!std::isfinite(p.pt.e[i])) bad.offer(i, kInf, "specific internal energy is not finite");
+    else if (!std::isfinite(p.pt.p[i])) bad.offer(i, kInf, "pressure is not finite");
+    else if (!(std::isfinite(h) && h > 0.0)) bad.offer(i, BadPoints::below_zero(h), "smoothing length collapsed");
     else {
-      for (int k = 0; k < D; ++k)
-        if (!std::isfinite(p.x[i][k]) || !std::isfinite(p.v[i][k])) w = "position or velocity is not finite";
-    }
-    if (w) {
-#pragma omp critical(sph_check)
-      if (i < bad) { bad = i; what = w; }
+      bool finite = true;
+      for (int k = 0; k < D; ++k) finite = finite && std::isfinite(p.x[i][k]) && std::isfinite(p.v[i][k]);
+      if (!finite) bad.offer(i, kInf, "position or velocity is not finite");
     }
   }
-  if (bad < n)
-    throw NumericalError(describe(bad), time,
-                         fmt::format("{} (rho = {:.6g}, e = {:.6g}, p = {:.6g}, h = {:.6g})", what, p.pt.rho[bad],
-                                     p.pt.e[bad], p.pt.p[bad], p.h[bad]));
+  if (bad.empty()) return;
+  auto state = [&](size_t i) {
+    return fmt::format("rho = {:.6g}, e = {:.6g}, p = {:.6g}, h = {:.6g}", p.pt.rho[i], p.pt.e[i], p.pt.p[i], p.h[i]);
+  };
+  const auto& w = bad.worst().front();
+  throw NumericalError(describe(w.index), time,
+                       fmt::format("{} ({}); {}", w.what, state(w.index),
+                                   bad.summary("particle", [&](const BadPoints::Entry& e) {
+                                     return fmt::format("{}: {} ({})", describe(e.index), e.what, state(e.index));
+                                   })));
+}
+
+template <int D>
+bool SphSystem<D>::erode_point(size_t i, double time) {
+  // The time-step floor's erosion: out of the continuum from the next step's rates on (see
+  // active_); no stress; its kinetic and internal energy now count as eroded (energy()).
+  if (i >= p.n_real || (p.pt.status[i] & kEroded)) return false;
+  p.pt.status[i] |= kEroded;
+  p.pt.s[i] = Sym3{};
+  p.pt.p[i] = 0.0;
+  return true;
 }
 
 template class SphSystem<1>;

@@ -41,6 +41,7 @@ class SphSystem final : public Body<D> {
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;
+  bool erode_point(size_t i, double time) override;
 
   Particles<D> p;
 

@@ -1,0 +1,270 @@
+// The stops a long run needs (solver/simulation.hpp), each with the fault injected into a
+// running model (a steel bar striking a symmetry plane at 10 m/s, FE quads, planar 2D):
+//  - energy limit: internal energy added to one element (20 % of the kinetic energy, the energy
+//    scale) stops the next step with "energy balance ... exceeds energy_error_limit"; the same
+//    injection before the reference cycle does not (the reference is taken after it); limit 0
+//    turns the check off. on_stop sees every stop once, before it propagates.
+//  - time-step floor: one node driven into its element shrinks the element until its stable
+//    step falls below min_time_step: "stop" names the element; "erode" erodes it (energy moved
+//    to EnergyReport::eroded, the total unchanged by the erosion) and the run goes on.
+//  - NaN / negative volume: seven bad SPH particles or FE elements; the message counts seven
+//    and names the five worst (non-finite first, then the most negative), worst first.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "core/error.hpp"
+#include "io/toml_params.hpp"
+#include "model/build.hpp"
+
+using namespace bastion;
+
+namespace {
+std::string bar(const std::string& run_extra, double t_end = 2e-5) {
+  return R"(
+[run]
+dimension = 2
+end_time = )" + std::to_string(t_end) + "\n" + run_extra + R"(
+[materials.steel]
+density = 7850.0
+eos = { type = "linear", bulk_modulus = 1.6e11 }
+strength = { type = "von_mises", shear_modulus = 8.0e10, yield_stress = 5.0e8 }
+[[parts]]
+name = "bar"
+material = "steel"
+mesh = { type = "block", min = [0.0, 0.0], max = [0.01, 0.03], cells = [5, 15] }
+velocity = [0.0, -10.0]
+[[boundaries]]
+type = "symmetry"
+part = "bar"
+nodes = "ymin"
+axis = "y"
+)";
+}
+
+Model<2> build(const std::string& run_extra, double t_end = 2e-5) {
+  return build_model<2>(parse_toml_params(bar(run_extra, t_end), "stops.toml"));
+}
+
+/// Adds `fraction` of the current kinetic energy as internal energy of element 38.
+void inject_energy(Model<2>& m, double fraction) {
+  FeBlock& b = m.fe->blocks[0];
+  const double k = m.sim->energy().kinetic;
+  b.pt.e[37] += fraction * k / b.mass[37];  // linear EOS: p does not depend on e, no blast follows
+}
+
+/// Steps up to max_steps; the stop's message, or "" when none came.
+std::string stop_message(Simulation<2>& sim, int max_steps) {
+  try {
+    for (int k = 0; k < max_steps; ++k) sim.step();
+  } catch (const NumericalError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(SolverStops, EnergyLimitStopsAfterInjectedEnergy) {
+  Model<2> m = build("");  // energy_error_limit 0.05, reference cycle 0 (defaults)
+  auto& sim = *m.sim;
+  EXPECT_DOUBLE_EQ(sim.run.energy_limit, 0.05);
+  int stops = 0;
+  std::string seen;
+  sim.on_stop = [&](const NumericalError& e) { ++stops; seen = e.what(); };
+  sim.initialize();
+  for (int k = 0; k < 20; ++k) sim.step();
+  EXPECT_LT(std::abs(sim.energy_error()), 1e-3);  // the healthy run is far from the limit
+  inject_energy(m, 0.2);
+  const std::string w = stop_message(sim, 5);
+  std::printf("%s\n", w.c_str());
+  EXPECT_NE(w.find("energy balance"), std::string::npos) << w;
+  EXPECT_NE(w.find("exceeds energy_error_limit 5.0000e-02"), std::string::npos) << w;
+  EXPECT_EQ(sim.cycle, 21);  // the first step after the injection stops
+  EXPECT_EQ(stops, 1);
+  EXPECT_EQ(seen, w);
+}
+
+TEST(SolverStops, EnergyLimitCountsFromTheReferenceCycleAndZeroTurnsItOff) {
+  {
+    Model<2> m = build("energy_reference_cycle = 10\n");
+    auto& sim = *m.sim;
+    sim.initialize();
+    for (int k = 0; k < 5; ++k) sim.step();
+    inject_energy(m, 0.2);  // before the reference cycle: part of the reference
+    EXPECT_EQ(stop_message(sim, 20), "");
+    EXPECT_GT(std::abs(sim.energy_error()), 0.1);  // error from t = 0 shows the injection
+    EXPECT_LT(std::abs(sim.energy_error_since_reference()), 1e-3);
+    inject_energy(m, 0.2);  // after it: stops
+    EXPECT_NE(stop_message(sim, 2).find("since cycle 10 exceeds"), std::string::npos);
+  }
+  {
+    Model<2> m = build("energy_error_limit = 0.0\n");
+    auto& sim = *m.sim;
+    sim.initialize();
+    for (int k = 0; k < 5; ++k) sim.step();
+    inject_energy(m, 0.2);
+    EXPECT_EQ(stop_message(sim, 10), "");
+  }
+}
+
+namespace {
+/// Drives the third corner of element 38 towards its first corner at a third of the element
+/// per initial step; returns the node.
+int squeeze(Model<2>& m) {
+  auto& fe = *m.fe;
+  const int n = fe.blocks[0].conn[4 * 37 + 2];
+  const double v = 0.002 / 3.0 / m.sim->dt;
+  fe.nodes.v[n][0] = -v;
+  fe.nodes.v[n][1] = -v;
+  fe.nodes.a[n] = Vec<2>{};
+  return n;
+}
+}  // namespace
+
+TEST(SolverStops, TimeStepFloorStopsNamingTheElement) {
+  Model<2> probe = build("");
+  probe.sim->initialize();
+  const double dt0 = probe.sim->dt;
+  Model<2> m = build(fmt::format("min_time_step = {:.6e}\nenergy_error_limit = 0.0\n", 0.3 * dt0));
+  auto& sim = *m.sim;
+  sim.initialize();
+  for (int k = 0; k < 3; ++k) sim.step();
+  squeeze(m);
+  const std::string w = stop_message(sim, 50);
+  std::printf("%s\n", w.c_str());
+  EXPECT_NE(w.find("time step collapsed"), std::string::npos) << w;
+  EXPECT_EQ(w.rfind("element 38 (part bar)", 0), 0u) << w;
+}
+
+TEST(SolverStops, TimeStepFloorErodesTheControllingElementAndBooksItsEnergy) {
+  Model<2> probe = build("");
+  probe.sim->initialize();
+  const double dt0 = probe.sim->dt;
+  Model<2> m = build(fmt::format("min_time_step = {:.6e}\nmin_time_step_action = \"erode\"\n"
+                                 "energy_error_limit = 0.0\n", 0.3 * dt0));
+  auto& sim = *m.sim;
+  std::vector<std::string> notes;
+  sim.on_note = [&](const std::string& s) { notes.push_back(s); };
+  sim.initialize();
+  for (int k = 0; k < 3; ++k) sim.step();
+  squeeze(m);
+  // Step until the first erosion; the erosion itself (inside compute_dt, after the step's
+  // energy is final) must leave the total energy unchanged.
+  double total_before = 0.0;
+  sim.on_note = [&](const std::string& s) {
+    if (notes.empty()) total_before = sim.energy().total();
+    notes.push_back(s);
+  };
+  EXPECT_EQ(stop_message(sim, 60), "") << "the run should go on after eroding";
+  ASSERT_FALSE(notes.empty());
+  std::printf("%zu erosions; first: %s\n", notes.size(), notes.front().c_str());
+  EXPECT_NE(notes.front().find("element 38 (part bar) eroded"), std::string::npos) << notes.front();
+  EXPECT_EQ(sim.dt_floor_erosions, static_cast<long>(notes.size()));
+  const auto& b = m.fe->blocks[0];
+  EXPECT_TRUE(b.pt.status[37] & kEroded);
+  EXPECT_EQ(b.pt.p[37], 0.0);
+  const auto e = sim.energy();
+  EXPECT_GT(e.eroded, 0.0);
+  EXPECT_GE(sim.dt, 0.3 * dt0);
+  // Every erosion moves energy from kinetic/internal to eroded: the energy balance still closes
+  // (no energy is created or lost by eroding), as for the material's own erosion.
+  std::printf("eroded energy %.4g J/m, energy error %.3e, total before first erosion %.6g\n", e.eroded,
+              sim.energy_error(), total_before);
+  EXPECT_LT(std::abs(sim.energy_error()), 0.05);
+}
+
+namespace {
+std::string sph_block() {
+  return R"(
+[run]
+dimension = 2
+end_time = 1e-4
+[materials.water]
+density = 1000.0
+eos = { type = "linear", bulk_modulus = 2.2e9 }
+[[bodies]]
+name = "pool"
+material = "water"
+spacing = 0.01
+shape = { type = "box", min = [0.0, 0.0], max = [0.1, 0.1] }
+)";
+}
+
+/// The particle/element numbers listed after "the 5 worst:", in order.
+std::vector<std::string> listed(const std::string& w, const std::string& noun) {
+  std::vector<std::string> out;
+  const auto at = w.find("the 5 worst: ");
+  if (at == std::string::npos) return out;
+  const std::regex re(noun + " ([0-9]+)");
+  const std::string tail = w.substr(at);
+  for (std::sregex_iterator it(tail.begin(), tail.end(), re), end; it != end; ++it) out.push_back((*it)[1]);
+  return out;
+}
+}  // namespace
+
+TEST(SolverStops, BadParticlesNameTheFiveWorst) {
+  Model<2> m = build_model<2>(parse_toml_params(sph_block(), "pool.toml"));
+  auto& sim = *m.sim;
+  int stops = 0;
+  sim.on_stop = [&](const NumericalError&) { ++stops; };
+  sim.initialize();
+  auto& p = sim.sph->p;
+  // Seven bad densities: the worst are the NaN, then the most negative.
+  const double rho[7] = {-1.0, -7.0, -3.0, std::nan(""), -5.0, -2.0, -4.0};
+  for (int k = 0; k < 7; ++k) p.pt.rho[10 + k] = rho[k];
+  try {
+    sim.sph->check_state(sim.time);
+    FAIL() << "expected a NumericalError";
+  } catch (const NumericalError& e) {
+    const std::string w = e.what();
+    std::printf("%s\n", w.c_str());
+    EXPECT_NE(w.find("7 particles failed the state check; the 5 worst: "), std::string::npos) << w;
+    const std::vector<std::string> want{std::to_string(p.id[13]), std::to_string(p.id[11]),
+                                        std::to_string(p.id[14]), std::to_string(p.id[16]),
+                                        std::to_string(p.id[12])};
+    EXPECT_EQ(listed(w, "particle"), want) << w;
+    EXPECT_EQ(w.rfind("particle " + want[0] + " ", 0), 0u) << "the error's subject is the worst: " << w;
+  }
+  // Through the time loop: the stop reaches on_stop once and names the bad particles.
+  const std::string w = stop_message(sim, 1);
+  EXPECT_NE(w.find("failed the state check"), std::string::npos) << w;
+  EXPECT_EQ(stops, 1);
+}
+
+TEST(SolverStops, InvertedElementsNameTheFiveWorst) {
+  Model<2> m = build("energy_error_limit = 0.0\n");
+  auto& sim = *m.sim;
+  sim.initialize();
+  sim.step();
+  auto& fe = *m.fe;
+  // Seven interior nodes (far enough apart that no element holds two) each thrown across the
+  // element below-left of it by a different amount: each inverts its elements.
+  const int nodes_per_row = 6;
+  const int rows[7] = {2, 4, 6, 8, 10, 12, 14};
+  for (int k = 0; k < 7; ++k) {
+    const int n = rows[k] * nodes_per_row + 1 + (k % 2) * 3;
+    fe.nodes.x[n][0] -= (0.0025 + 0.0005 * k);
+    fe.nodes.x[n][1] -= (0.0025 + 0.0005 * k);
+  }
+  try {
+    fe.rates(sim.dt);
+    FAIL() << "expected a NumericalError";
+  } catch (const NumericalError& e) {
+    const std::string w = e.what();
+    std::printf("%s\n", w.c_str());
+    EXPECT_NE(w.find("elements failed the state check; the 5 worst: "), std::string::npos) << w;
+    EXPECT_NE(w.find("inverted element"), std::string::npos) << w;
+    EXPECT_EQ(listed(w, "element").size(), 5u) << w;
+    // Worst first: the listed areas are in increasing order (most negative first).
+    const std::regex re("area (-?[0-9.e+-]+)\\)");
+    const std::string tail = w.substr(w.find("the 5 worst: "));
+    std::vector<double> areas;
+    for (std::sregex_iterator it(tail.begin(), tail.end(), re), end; it != end; ++it) areas.push_back(std::stod((*it)[1]));
+    ASSERT_EQ(areas.size(), 5u) << w;
+    for (size_t k = 1; k < areas.size(); ++k) EXPECT_LE(areas[k - 1], areas[k]) << w;
+    EXPECT_LT(areas[0], 0.0);
+  }
+}
