@@ -43,7 +43,7 @@ RunControls read_run(const Params& r) {
   // Wrap-up criteria as AUTODYN's: stop when the relative energy error since the reference
   // cycle exceeds the limit (0 = never); below min_time_step stop, or erode the controlling point.
   c.energy_limit = r.number_in("energy_error_limit", 0.05, 0.0, kInf);
-  c.energy_reference_cycle = r.integer("energy_reference_cycle", 0, 0, std::numeric_limits<int>::max());
+  c.energy_reference_cycle = r.integer("energy_reference_cycle", 10, 0, std::numeric_limits<int>::max());
   c.dt_floor_action = r.choice("min_time_step_action", "stop", {"stop", "erode"}) == "erode"
                           ? RunControls::DtFloorAction::Erode
                           : RunControls::DtFloorAction::Stop;

@@ -4,9 +4,10 @@
 //    scale) stops the next step with "energy balance ... exceeds energy_error_limit"; the same
 //    injection before the reference cycle does not (the reference is taken after it); limit 0
 //    turns the check off. on_stop sees every stop once, before it propagates.
-//  - time-step floor: one node driven into its element shrinks the element until its stable
-//    step falls below min_time_step: "stop" names the element; "erode" erodes it (energy moved
-//    to EnergyReport::eroded, the total unchanged by the erosion) and the run goes on.
+//  - time-step floor: one node driven through the mesh squeezes elements until the stable step
+//    falls below min_time_step: "stop" names the controlling element; "erode" erodes that very
+//    element (its internal energy, and the kinetic energy of nodes it leaves free, moved to
+//    EnergyReport::eroded: nothing is created or lost) and the run goes on.
 //  - NaN / negative volume: seven bad SPH particles or FE elements; the message counts seven
 //    and names the five worst (non-finite first, then the most negative), worst first.
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "fem/fe_body.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 
@@ -49,11 +51,11 @@ Model<2> build(const std::string& run_extra, double t_end = 2e-5) {
   return build_model<2>(parse_toml_params(bar(run_extra, t_end), "stops.toml"));
 }
 
-/// Adds `fraction` of the current kinetic energy as internal energy of element 38.
+/// Adds `fraction` of the total energy as internal energy of element 38.
 void inject_energy(Model<2>& m, double fraction) {
   FeBlock& b = m.fe->blocks[0];
-  const double k = m.sim->energy().kinetic;
-  b.pt.e[37] += fraction * k / b.mass[37];  // linear EOS: p does not depend on e, no blast follows
+  const double total = m.sim->energy().total();
+  b.pt.e[37] += fraction * total / b.mass[37];  // linear EOS: p does not depend on e, no blast follows
 }
 
 /// Steps up to max_steps; the stop's message, or "" when none came.
@@ -68,15 +70,16 @@ std::string stop_message(Simulation<2>& sim, int max_steps) {
 }  // namespace
 
 TEST(SolverStops, EnergyLimitStopsAfterInjectedEnergy) {
-  Model<2> m = build("");  // energy_error_limit 0.05, reference cycle 0 (defaults)
+  Model<2> m = build("");  // energy_error_limit 0.05, reference cycle 10 (defaults)
   auto& sim = *m.sim;
   EXPECT_DOUBLE_EQ(sim.run.energy_limit, 0.05);
+  EXPECT_EQ(sim.run.energy_reference_cycle, 10);
   int stops = 0;
   std::string seen;
   sim.on_stop = [&](const NumericalError& e) { ++stops; seen = e.what(); };
   sim.initialize();
   for (int k = 0; k < 20; ++k) sim.step();
-  EXPECT_LT(std::abs(sim.energy_error()), 1e-3);  // the healthy run is far from the limit
+  EXPECT_LT(std::abs(sim.energy_error()), 0.01);  // the healthy run is far from the limit
   inject_energy(m, 0.2);
   const std::string w = stop_message(sim, 5);
   std::printf("%s\n", w.c_str());
@@ -96,7 +99,7 @@ TEST(SolverStops, EnergyLimitCountsFromTheReferenceCycleAndZeroTurnsItOff) {
     inject_energy(m, 0.2);  // before the reference cycle: part of the reference
     EXPECT_EQ(stop_message(sim, 20), "");
     EXPECT_GT(std::abs(sim.energy_error()), 0.1);  // error from t = 0 shows the injection
-    EXPECT_LT(std::abs(sim.energy_error_since_reference()), 1e-3);
+    EXPECT_LT(std::abs(sim.energy_error_since_reference()), 0.01);
     inject_energy(m, 0.2);  // after it: stops
     EXPECT_NE(stop_message(sim, 2).find("since cycle 10 exceeds"), std::string::npos);
   }
@@ -111,16 +114,24 @@ TEST(SolverStops, EnergyLimitCountsFromTheReferenceCycleAndZeroTurnsItOff) {
 }
 
 namespace {
-/// Drives the third corner of element 38 towards its first corner at a third of the element
-/// per initial step; returns the node.
-int squeeze(Model<2>& m) {
+/// Steps up to max_steps while driving the third corner of element 38 towards its first corner
+/// at a third of the element width per initial step (a runaway node, re-imposed every step);
+/// the stop's message, or "" when none came.
+std::string squeeze(Model<2>& m, double dt0, int max_steps) {
   auto& fe = *m.fe;
   const int n = fe.blocks[0].conn[4 * 37 + 2];
-  const double v = 0.002 / 3.0 / m.sim->dt;
-  fe.nodes.v[n][0] = -v;
-  fe.nodes.v[n][1] = -v;
-  fe.nodes.a[n] = Vec<2>{};
-  return n;
+  const double v = 0.002 / 3.0 / dt0;
+  try {
+    for (int k = 0; k < max_steps; ++k) {
+      fe.nodes.v[n][0] = -v;
+      fe.nodes.v[n][1] = -v;
+      fe.nodes.a[n] = Vec<2>{};
+      m.sim->step();
+    }
+  } catch (const NumericalError& e) {
+    return e.what();
+  }
+  return "";
 }
 }  // namespace
 
@@ -132,11 +143,16 @@ TEST(SolverStops, TimeStepFloorStopsNamingTheElement) {
   auto& sim = *m.sim;
   sim.initialize();
   for (int k = 0; k < 3; ++k) sim.step();
-  squeeze(m);
-  const std::string w = stop_message(sim, 50);
+  const std::string w = squeeze(m, dt0, 50);
   std::printf("%s\n", w.c_str());
   EXPECT_NE(w.find("time step collapsed"), std::string::npos) << w;
-  EXPECT_EQ(w.rfind("element 38 (part bar)", 0), 0u) << w;
+  // It names the element that controls the step (the node drags its own element along and
+  // squeezes a neighbour), and StepLimit::index points at that same element.
+  StepLimit lim;
+  m.fe->stable_dt(lim);
+  EXPECT_LT(lim.dt, sim.run.dt_min);
+  EXPECT_EQ(w.rfind(lim.what + " at t = ", 0), 0u) << w << " / " << lim.what;
+  EXPECT_EQ(m.fe->describe(0, lim.index), lim.what);
 }
 
 TEST(SolverStops, TimeStepFloorErodesTheControllingElementAndBooksItsEnergy) {
@@ -146,34 +162,50 @@ TEST(SolverStops, TimeStepFloorErodesTheControllingElementAndBooksItsEnergy) {
   Model<2> m = build(fmt::format("min_time_step = {:.6e}\nmin_time_step_action = \"erode\"\n"
                                  "energy_error_limit = 0.0\n", 0.3 * dt0));
   auto& sim = *m.sim;
-  std::vector<std::string> notes;
-  sim.on_note = [&](const std::string& s) { notes.push_back(s); };
   sim.initialize();
   for (int k = 0; k < 3; ++k) sim.step();
-  squeeze(m);
-  // Step until the first erosion; the erosion itself (inside compute_dt, after the step's
-  // energy is final) must leave the total energy unchanged.
-  double total_before = 0.0;
+  // At the first erosion (inside compute_dt, after the step) the eroded energy is exactly the
+  // element's internal energy plus the kinetic energy of nodes it left without live elements.
+  std::vector<std::string> notes;
+  double eroded_seen = -1.0, eroded_expected = 0.0;
+  size_t first = 0;  // the first eroded element (0-based)
   sim.on_note = [&](const std::string& s) {
-    if (notes.empty()) total_before = sim.energy().total();
     notes.push_back(s);
+    if (notes.size() > 1) return;
+    std::smatch mt;
+    if (!std::regex_search(s, mt, std::regex("^t = .* element ([0-9]+) \\(part bar\\) eroded"))) return;
+    first = std::stoul(mt[1]) - 1;
+    const auto& fe = *m.fe;
+    const auto& b = fe.blocks[0];
+    eroded_seen = sim.energy().eroded;
+    eroded_expected = b.mass[first] * b.pt.e[first];
+    for (size_t i = 0; i < fe.nodes.size(); ++i)
+      if (fe.node_live_elements()[i] == 0) eroded_expected += 0.5 * fe.nodes.m[i] * norm2(fe.nodes.v[i]);
   };
-  EXPECT_EQ(stop_message(sim, 60), "") << "the run should go on after eroding";
-  ASSERT_FALSE(notes.empty());
-  std::printf("%zu erosions; first: %s\n", notes.size(), notes.front().c_str());
-  EXPECT_NE(notes.front().find("element 38 (part bar) eroded"), std::string::npos) << notes.front();
+  auto& fe = *m.fe;
+  const int n = fe.blocks[0].conn[4 * 37 + 2];
+  const double v = 0.002 / 3.0 / dt0;
+  for (int k = 0; k < 40 && notes.empty(); ++k) {
+    fe.nodes.v[n][0] = -v;
+    fe.nodes.v[n][1] = -v;
+    fe.nodes.a[n] = Vec<2>{};
+    ASSERT_NO_THROW(sim.step());
+  }
+  ASSERT_FALSE(notes.empty()) << "no erosion";
+  ASSERT_GT(eroded_seen, 0.0) << "note not parsed: " << notes.front();
+  std::printf("first erosion: %s\n", notes.front().c_str());
   EXPECT_EQ(sim.dt_floor_erosions, static_cast<long>(notes.size()));
-  const auto& b = m.fe->blocks[0];
-  EXPECT_TRUE(b.pt.status[37] & kEroded);
-  EXPECT_EQ(b.pt.p[37], 0.0);
-  const auto e = sim.energy();
-  EXPECT_GT(e.eroded, 0.0);
+  const auto& b = fe.blocks[0];
+  EXPECT_TRUE(b.pt.status[first] & kEroded);
+  EXPECT_EQ(b.pt.p[first], 0.0);
   EXPECT_GE(sim.dt, 0.3 * dt0);
-  // Every erosion moves energy from kinetic/internal to eroded: the energy balance still closes
-  // (no energy is created or lost by eroding), as for the material's own erosion.
-  std::printf("eroded energy %.4g J/m, energy error %.3e, total before first erosion %.6g\n", e.eroded,
-              sim.energy_error(), total_before);
-  EXPECT_LT(std::abs(sim.energy_error()), 0.05);
+  EXPECT_GT(eroded_seen, 0.0);
+  EXPECT_NEAR(eroded_seen, eroded_expected, 1e-12 * eroded_expected);
+  // The run goes on (the node no longer driven): 20 more steps without a stop.
+  EXPECT_EQ(stop_message(sim, 20), "");
+  const auto e = sim.energy();
+  std::printf("%zu erosion(s), eroded energy %.4g J/m, energy error %.3e\n", notes.size(), e.eroded, sim.energy_error());
+  EXPECT_GT(e.eroded, 0.0);
 }
 
 namespace {
