@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Output on a full disk and after a kill (io/run_output.hpp): every output file is written to
 # a temporary name and renamed, or appended and cut back to its last whole row, so
-#  1 a run whose disk fills (a 200 KiB tmpfs when we may mount one, else a 40 KiB file size
+#  1 a run whose disk fills (a 200 KiB tmpfs when we may mount one, and a 170 KiB file size
 #    limit, ulimit -f) stops with exit 4 and "ERROR TERMINATION: output: cannot write '...':
 #    <reason> (disk full ...", and everything it wrote before is readable: result.pvd parses
 #    and names only complete files, glstat.csv holds whole rows only, no .tmp is left;
 #  2 a run killed (SIGKILL) mid-run leaves the same.
 set -u
+export OMP_WAIT_POLICY=PASSIVE  # one thread each; no spinning on the shared CI cores
 bin=$1; src=$2
 tmp=$(mktemp -d)
 mounted=0
@@ -34,30 +35,36 @@ print(f"ok   {len(sets)} field files readable, {len(rows) - 3} whole glstat rows
 PY
 }
 sed -e 's/^end_time = .*/end_time = 1.0e-4/' -e 's/^output_interval = .*/output_interval = 2.0e-6/' \
+    -e 's/^history_interval = .*/history_interval = 1.0e-7/' \
   "$src/examples/elastic-bar.toml" > "$tmp/bar.toml"
 
-# 1 full disk
+# 1 full disk: a 200 KiB tmpfs (fills at the second .vtp: the atomic rename path), when we may
+#   mount one; and always a 170 KiB file size limit (glstat.csv, 290 bytes a row, passes it
+#   mid-run: the appended-row path; SIGXFSZ ignored so the write fails with EFBIG instead).
+full_disk() {  # NAME: runs bar.toml into $tmp/NAME/out under the limit set up by the caller
+  rc=$1; out=$2
+  [ $rc -eq 4 ] || { echo "FAIL: $how: exit code $rc, expected 4"; cat "$tmp/stderr"; fail=1; }
+  msg=$(grep "ERROR TERMINATION: output: cannot write" "$tmp/stdout")
+  case "$msg" in
+    *"(disk full or file size limit reached; the files written before this one are complete)"*) echo "ok   $how: $msg" ;;
+    *) echo "FAIL: $how: message '$msg'"; tail -3 "$tmp/stdout"; fail=1 ;;
+  esac
+  readable "$out" || fail=1
+}
 mkdir -p "$tmp/disk"
 if mount -t tmpfs -o size=200k tmpfs "$tmp/disk" 2>/dev/null; then
   mounted=1; how="200 KiB tmpfs"
-  "$bin" run "$tmp/bar.toml" --out "$tmp/disk/out" --quiet > "$tmp/stdout" 2> "$tmp/stderr"
-  rc=$?
+  "$bin" run "$tmp/bar.toml" --out "$tmp/disk/out" --quiet --threads 1 > "$tmp/stdout" 2> "$tmp/stderr"
+  full_disk $? "$tmp/disk/out"
 else
-  how="ulimit -f 40 (mount not permitted)"
-  ( trap '' XFSZ; ulimit -f 40; exec "$bin" run "$tmp/bar.toml" --out "$tmp/disk/out" --quiet ) > "$tmp/stdout" 2> "$tmp/stderr"
-  rc=$?
+  echo "skip 200 KiB tmpfs: mount not permitted here"
 fi
-echo "disk: $how"
-[ $rc -eq 4 ] || { echo "FAIL: full disk: exit code $rc, expected 4"; cat "$tmp/stderr"; fail=1; }
-msg=$(grep "ERROR TERMINATION: output: cannot write" "$tmp/stdout")
-case "$msg" in
-  *"(disk full or file size limit reached; the files written before this one are complete)"*) echo "ok   $msg" ;;
-  *) echo "FAIL: full disk: message '$msg'"; tail -3 "$tmp/stdout"; fail=1 ;;
-esac
-readable "$tmp/disk/out" || fail=1
+how="ulimit -f 170"
+( trap '' XFSZ; ulimit -f 170; exec "$bin" run "$tmp/bar.toml" --out "$tmp/limited" --quiet --threads 1 ) > "$tmp/stdout" 2> "$tmp/stderr"
+full_disk $? "$tmp/limited"
 
 # 2 killed
-"$bin" run "$tmp/bar.toml" --out "$tmp/killed" --quiet > /dev/null 2>&1 &
+"$bin" run "$tmp/bar.toml" --out "$tmp/killed" --quiet --threads 1 > /dev/null 2>&1 &
 pid=$!
 for _ in $(seq 100); do
   [ "$(ls "$tmp/killed" 2>/dev/null | grep -c vtp)" -ge 3 ] && break

@@ -8,6 +8,7 @@
 #    with "stop", now erodes the controlling particles (each listed), books their energy as
 #    eroded and ends normally.
 set -u
+export OMP_WAIT_POLICY=PASSIVE  # one thread each; no spinning on the shared CI cores
 bin=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -29,7 +30,7 @@ PY
 
 # 1 energy limit
 sed -e 's/^cfl = 0.3/cfl = 0.3\nenergy_error_limit = 1e-9/' "$src/examples/elastic-bar.toml" > "$tmp/energy.toml"
-"$bin" run "$tmp/energy.toml" --out "$tmp/energy" --quiet > "$tmp/stdout" 2>&1
+"$bin" run "$tmp/energy.toml" --out "$tmp/energy" --quiet --threads 1 > "$tmp/stdout" 2>&1
 rc=$?
 [ $rc -eq 3 ] || { echo "FAIL: energy limit: exit code $rc, expected 3"; fail=1; }
 last=$(tail -1 "$tmp/energy/listing.txt")
@@ -45,7 +46,7 @@ sed -e 's/velocity = \[10.0\]/velocity = [800.0]/' \
     -e 's/^cfl = 0.3/cfl = 0.3\nmin_time_step = 5.0e-8\nmin_time_step_action = "erode"\nenergy_error_limit = 0.0/' \
     -e 's/^end_time = .*/end_time = 2.0e-5/' \
   "$src/examples/elastic-bar.toml" > "$tmp/erode.toml"
-"$bin" run "$tmp/erode.toml" --out "$tmp/erode" --quiet > "$tmp/stdout2" 2>&1
+"$bin" run "$tmp/erode.toml" --out "$tmp/erode" --quiet --threads 1 > "$tmp/stdout2" 2>&1
 rc=$?
 [ $rc -eq 0 ] || { echo "FAIL: erode: exit code $rc, expected 0"; tail -3 "$tmp/erode/listing.txt"; fail=1; }
 n=$(grep -c "eroded: stable dt" "$tmp/erode/listing.txt")
