@@ -42,6 +42,8 @@ RunControls read_run(const Params& r) {
   c.energy_warning = r.number_in("energy_error_warning", 0.05, 0.0, kInf);
   // Wrap-up criteria as AUTODYN's: stop when the relative energy error since the reference
   // cycle exceeds the limit (0 = never); below min_time_step stop, or erode the controlling point.
+  // Reference cycle 10, not 0: a run driven from rest (rc-block-tension) starts with the
+  // half-step lag of the boundary work on a near-zero energy, -6.7 % at cycle 1, 0.25 % at the end.
   c.energy_limit = r.number_in("energy_error_limit", 0.05, 0.0, kInf);
   c.energy_reference_cycle = r.integer("energy_reference_cycle", 10, 0, std::numeric_limits<int>::max());
   c.dt_floor_action = r.choice("min_time_step_action", "stop", {"stop", "erode"}) == "erode"
