@@ -37,9 +37,12 @@ san-configure:
 	@bash scripts/install-fuzz-deps.sh
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DBASTION_SANITIZE=ON >/dev/null
 
+# The default suite's unit and cli tests under the sanitizers: they reach the readers, writers,
+# materials, elements and the run loop; the verification tests (long physics runs of the same
+# code, label verification) stay in `make test`, so CI (2 cores, 45 min for all of .ci/run) fits.
 test-sanitize: san-configure
-	@cmake --build $(SAN_BUILD) -j$(JOBS)
-	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -L default -j$(JOBS) --timeout 1800
+	@cmake --build $(SAN_BUILD) -j$(JOBS) --target unit_tests
+	cd $(SAN_BUILD) && $(SAN_ENV) OMP_WAIT_POLICY=PASSIVE ctest --output-on-failure -L 'unit|cli' -j$(JOBS) --timeout 1800
 
 fuzz: san-configure
 	@cmake --build $(SAN_BUILD) -j$(JOBS) --target fuzz_scenario fuzz_gmsh

@@ -1,6 +1,7 @@
 # Every tests/<kind>/<name>_test.cpp is one GoogleTest executable; ctest labels by kind.
 # Label "validate" (tests/validation/) runs only under `make validate`.
 include(GoogleTest)
+set(unit_targets "")
 foreach(kind unit verification validation)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*_test.cpp)
   foreach(src ${TEST_SOURCES})
@@ -11,6 +12,9 @@ foreach(kind unit verification validation)
     target_compile_definitions(${name} PRIVATE
       BASTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BASTION_BINARY="$<TARGET_FILE:bastion>")
     add_dependencies(${name} bastion)
+    if(kind STREQUAL "unit")
+      list(APPEND unit_targets ${name})
+    endif()
     if(kind STREQUAL "validation")
       set(labels validate)
     else()
@@ -22,6 +26,9 @@ foreach(kind unit verification validation)
       PROPERTIES LABELS "${labels}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
+
+# `make test-sanitize` builds only these (with the binary) and runs labels unit and cli.
+add_custom_target(unit_tests DEPENDS ${unit_targets} bastion)
 
 # Command-line behaviour (malformed scenarios, examples) is tested through the real binary.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
