@@ -1,4 +1,5 @@
 // Simulation checkpoint state (solver/state_visitor.hpp).
+#include <cstdint>
 #include <stdexcept>
 
 #include "solver/simulation.hpp"
@@ -15,6 +16,11 @@ void Simulation<D>::visit_state(StateVisitor& v) {
   v.text("limit.what", limit.what);
   v.value("e0", e0_);
   v.value("e_scale", e_scale_);
+  uint8_t have_ref = have_ref_;  // the energy limit's reference (energy_error_limit)
+  v.value("have_ref", have_ref);
+  have_ref_ = have_ref != 0;
+  v.value("e_ref", e_ref_);
+  v.value("dt_floor_erosions", dt_floor_erosions);
   const auto all = bodies();
   size_t nb = all.size(), ni = interactions.size();
   v.value("bodies", nb);

@@ -45,6 +45,7 @@ class SphSystem final : public Body<D> {
   /// Particles (by index, before initialize()) whose state came from another run's checkpoint
   /// ([run] start_from): initialize() keeps their material state, h and eta0.
   void set_carried(std::vector<uint8_t> carried) { carried_ = std::move(carried); }
+  bool erode_point(size_t i, double time) override;
 
   Particles<D> p;
 
