@@ -34,6 +34,15 @@ target_link_libraries(bastion_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlpl
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(bastion ${APP_SOURCES})
 target_link_libraries(bastion PRIVATE bastion_lib CLI11::CLI11)
+# The python helpers (plots) travel beside the binary, so `bastion plot` and `material --plot`
+# work from any folder; `make install` puts them in share/bastion/tools.
+file(GLOB BASTION_TOOLS CONFIGURE_DEPENDS tools/*.py)
+foreach(tool ${BASTION_TOOLS})
+  get_filename_component(tool_name ${tool} NAME)
+  configure_file(${tool} ${CMAKE_BINARY_DIR}/tools/${tool_name} COPYONLY)
+endforeach()
+install(TARGETS bastion RUNTIME DESTINATION bin)
+install(FILES ${BASTION_TOOLS} DESTINATION share/bastion/tools)
 
 enable_testing()
 add_subdirectory(tests)

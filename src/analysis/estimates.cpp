@@ -52,13 +52,26 @@ std::vector<EstimateLine> scenario_estimates(const Params& root, const Model<D>&
       if (names[p.body[i]] != name && norm(p.x[i] - centre) < bd) { bd = norm(p.x[i] - centre); best = i; }
     double rho_c = kNaN;
     std::string soil = "no SPH body around the charge";
+    std::string not_applicable;  // why TM 5-855-1 does not apply, empty if it does
     if (best < p.n_real) {
       const Material& m = *sim.sph->materials()[p.material[best]];
       PointState st;
       st.rho = m.reference_density();
       m.init(st);
-      rho_c = st.rho * st.c;
-      soil = fmt::format("{} (rho c = {:.4g} Pa s/m at {:.5g} kg/m3, c = {:.4g} m/s)", m.name(), rho_c, st.rho, st.c);
+      // The particle's own initialised state when it has one (geostatic, compacted soils).
+      const double c = p.pt.c[best] > 0.0 ? p.pt.c[best] : st.c;
+      const double rho = p.pt.rho[best] > 0.0 ? p.pt.rho[best] : st.rho;
+      rho_c = rho * c;
+      soil = fmt::format("{} (rho c = {:.4g} Pa s/m at {:.5g} kg/m3, c = {:.4g} m/s)", m.name(), rho_c, rho, c);
+      if (!m.has_strength())
+        not_applicable = fmt::format("not applicable: the charge lies in {} ({} EOS, no strength); TM 5-855-1 ground "
+                                     "shock is for charges buried in soil or rock",
+                                     m.name(), m.eos().name());
+      else if (!(rho_c > 0.0) || !std::isfinite(rho_c))
+        not_applicable = fmt::format("not applicable: the material around the charge ({}) has rho c = {:.4g} Pa s/m",
+                                     m.name(), rho_c);
+    } else {
+      not_applicable = "not applicable: no SPH material of another body around the charge";
     }
     // Depth of burial: below the geostatic surface of that soil, along -g.
     std::string depth = "";
@@ -69,11 +82,29 @@ std::vector<EstimateLine> scenario_estimates(const Params& root, const Model<D>&
           up = up * (-1.0 / norm(up));
           const double d = bp->table("geostatic").number("surface") - dot(centre, up);
           depth = fmt::format(", {:.4g} m below the ground surface (scaled depth {:.3g} m/kg^(1/3))", d, d / std::cbrt(mass));
+          if (d < 0.0 && not_applicable.empty())
+            not_applicable = fmt::format("not applicable: the charge centre is {:.4g} m above the ground surface", -d);
         }
     out.push_back({"charge " + name, "TNT mass", mass, "kg", "in " + soil + depth});
+    if (!not_applicable.empty()) {
+      out.push_back({"charge " + name, "TM 5-855-1 peak particle velocity", kNaN, "m/s", not_applicable});
+      continue;
+    }
     for (const auto& [gname, gx] : gauges) {
       const double R = norm(gx - centre);
       if (!(R > 0.0)) continue;
+      // A gauge in a gas (air above the ground, products) is outside the formula's medium.
+      size_t near = p.n_real;
+      double nd = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < p.n_real; ++i)
+        if (norm(p.x[i] - gx) < nd) nd = norm(p.x[i] - gx), near = i;
+      if (near < p.n_real && nd < 2.0 * p.h0[near] && !sim.sph->materials()[p.material[near]]->has_strength()) {
+        out.push_back({fmt::format("charge {} at gauge {} (R = {:.4g} m)", name, gname, R),
+                       "TM 5-855-1 peak particle velocity", kNaN, "m/s",
+                       fmt::format("not applicable: the gauge lies in {} (no strength), not in the soil",
+                                   sim.sph->materials()[p.material[near]]->name())});
+        continue;
+      }
       for (double n : {2.5, 2.75, 3.0}) {
         const double v = tm5855_peak_velocity(R, mass, 1.0, n);
         out.push_back({fmt::format("charge {} at gauge {} (R = {:.4g} m)", name, gname, R),

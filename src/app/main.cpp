@@ -1,9 +1,10 @@
-// The `bastion` command: run, check, estimate, material (see --help of each).
+// The `bastion` command: run, check, estimate, material, study, plot (see --help of each).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "app/material_command.hpp"
 #include "app/run_command.hpp"
+#include "app/study_command.hpp"
 #include "bastion_version.hpp"
 
 int main(int argc, char** argv) {
@@ -18,17 +19,24 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "output folder (default results/<scenario name>)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+  const char* set_help = "override a scenario key, e.g. --set run.end_time=1e-3 --set bodies[0].spacing=0.02 (repeatable)";
+  run_cmd->add_option("--set", run.sets, set_help)->allow_extra_args(false);
 
   std::string check_file;
+  std::vector<std::string> check_sets, estimate_sets;
   auto* check_cmd = app.add_subcommand("check", "read and check a scenario, run zero cycles, print mass and time step");
   check_cmd->add_option("scenario", check_file, "scenario file")->required()->check(CLI::ExistingFile);
+  check_cmd->add_option("--set", check_sets, set_help)->allow_extra_args(false);
 
   std::string estimate_file;
   auto* estimate_cmd = app.add_subcommand(
       "estimate", "print the engineering formulas for a scenario (TM 5-855-1 ground shock, Forrestal penetration)");
   estimate_cmd->add_option("scenario", estimate_file, "scenario file")->required()->check(CLI::ExistingFile);
+  estimate_cmd->add_option("--set", estimate_sets, set_help)->allow_extra_args(false);
 
   bastion::add_material_command(app);
+  bastion::add_study_command(app);
+  bastion::add_plot_command(app);
 
   try {
     app.parse(argc, argv);
@@ -40,10 +48,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*run_cmd) return bastion::run_scenario(run);
-  if (*check_cmd) return bastion::check_scenario(check_file);
-  if (*estimate_cmd) return bastion::estimate_scenario(estimate_file);
+  if (*check_cmd) return bastion::check_scenario(check_file, check_sets);
+  if (*estimate_cmd) return bastion::estimate_scenario(estimate_file, estimate_sets);
   for (const auto* sub : app.get_subcommands())
-    if (sub->get_name() == "material") return 0;  // ran from its own callback
+    if (sub->get_name() == "material" || sub->get_name() == "study" || sub->get_name() == "plot")
+      return 0;  // ran from its own callback
   fmt::print("{}", app.help());
   return 0;
 }

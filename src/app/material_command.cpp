@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "app/tool_path.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "io/overrides.hpp"
 #include "materials/driver.hpp"
 #include "materials/library.hpp"
 #include "materials/registry.hpp"
@@ -32,71 +34,6 @@ struct MaterialArgs {
   std::string plot;
 };
 
-/// "1e9", "true", "[1, 2, 3]" or a string.
-Params::Value parse_value(const std::string& text) {
-  if (text == "true") return true;
-  if (text == "false") return false;
-  auto as_number = [](const std::string& s, double& v) {
-    char* end = nullptr;
-    v = std::strtod(s.c_str(), &end);
-    return end != s.c_str() && *end == '\0';
-  };
-  double v;
-  if (as_number(text, v)) return v;
-  if (text.size() >= 2 && text.front() == '[' && text.back() == ']') {
-    std::vector<double> out;
-    std::string item;
-    const std::string body = text.substr(1, text.size() - 2);
-    for (size_t i = 0; i <= body.size(); ++i) {
-      if (i == body.size() || body[i] == ',') {
-        const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-        const std::string trimmed = b == std::string::npos ? "" : item.substr(b, e - b + 1);
-        if (!trimmed.empty()) {
-          if (!as_number(trimmed, v))
-            throw InputError(SourceLoc{"command line"}, "--set", fmt::format("\"{}\" is not a number", trimmed));
-          out.push_back(v);
-        }
-        item.clear();
-      } else {
-        item += body[i];
-      }
-    }
-    return out;
-  }
-  return text;
-}
-
-void set_path(Params& root, const std::string& path, const Params::Value& v, const SourceLoc& loc) {
-  const auto dot = path.find('.');
-  if (dot == std::string::npos) {
-    root.set(path, v, loc);
-    return;
-  }
-  const std::string head = path.substr(0, dot);
-  if (!root.has(head)) root.set(head, std::make_shared<Params>(root.key_path(head), loc), loc);
-  set_path(const_cast<Params&>(root.table(head)), path.substr(dot + 1), v, loc);
-}
-
-/// tools/plot_material.py next to the working folder or above the executable.
-std::string find_plot_script() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates{fs::path("tools") / "plot_material.py"};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.parent_path(); dir = dir.parent_path())
-      candidates.push_back(dir / "tools" / "plot_material.py");
-  for (const auto& c : candidates)
-    if (fs::exists(c, ec)) return c.string();
-  return {};
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 int run_material(const MaterialArgs& a) {
   if (a.list) {
     for (const auto& p : preset_list()) fmt::print("{:<12} {}\n{:<12} source: {}\n\n", p.name, p.description, "", p.source);
@@ -107,12 +44,7 @@ int run_material(const MaterialArgs& a) {
   if (a.out.empty()) throw InputError(cli, "--out", "give the CSV file to write");
   Params table("", cli);
   table.set("preset", a.name, cli);
-  for (const auto& s : a.sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError(cli, "--set", fmt::format("\"{}\": expected key=value, e.g. strength.A=800e6", s));
-    set_path(table, s.substr(0, eq), parse_value(s.substr(eq + 1)), SourceLoc{fmt::format("--set {}", s)});
-  }
+  apply_overrides(table, a.sets);  // the same KEY=VALUE syntax as bastion run --set (io/overrides.hpp)
   const auto mat = build_material(a.name, table);
   DriveOptions o;
   o.path = parse_drive_path(a.path);
@@ -135,10 +67,10 @@ int run_material(const MaterialArgs& a) {
              "damage {:.4g}, density {:.6g} kg/m3\n",
              last.stress[0], last.pressure, last.von_mises, last.plastic_strain, last.damage, last.density);
   if (!a.plot.empty()) {
-    const std::string script = find_plot_script();
-    if (script.empty()) throw InputError(cli, "--plot", "tools/plot_material.py not found (run from the source folder)");
+    const std::string script = find_tool("plot_material.py");
+    if (script.empty()) throw InputError(cli, "--plot", "plot_material.py not found beside the binary (tools/) nor in share/bastion/tools");
     const std::string cmd =
-        fmt::format("/usr/bin/python3 {} {} {} {}", quote(script), quote(a.out), quote(a.plot), quote(a.name));
+        fmt::format("/usr/bin/python3 {} {} {} {}", shell_quote(script), shell_quote(a.out), shell_quote(a.plot), shell_quote(a.name));
     if (std::system(cmd.c_str()) != 0)
       throw InputError(cli, "--plot", fmt::format("the plot script failed: {}", cmd));
     fmt::print("  plot -> {}\n", a.plot);

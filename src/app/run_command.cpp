@@ -12,6 +12,7 @@
 #include "app/progress.hpp"
 #include "bastion_version.hpp"
 #include "core/error.hpp"
+#include "io/overrides.hpp"
 #include "io/run_output.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
@@ -27,6 +28,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   std::filesystem::create_directories(args.out_dir);
   Listing listing(args.out_dir + "/listing.txt");
   listing.line(fmt::format("bastion {} run {}", BASTION_VERSION, args.scenario));
+  for (const auto& s : args.sets) listing.line(fmt::format("override --set {}", s));
   size_t fe_elements = 0;
   for (const auto& p : model.fe_parts) fe_elements += p.elements;
   listing.line(fmt::format("dimension {}{}, {} particles, {} FE elements, {} thread(s)", D,
@@ -41,6 +43,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   RunOutput<D> out(args.out_dir, model, listing);
   out.set_estimates(scenario_estimates<D>(root, model));
+  out.set_overrides(args.sets);
   try {
     sim.initialize();
     out.write_history();
@@ -93,11 +96,12 @@ int run_dim(const Params& root, const RunArgs& args) {
 }
 
 template <int D>
-int check_dim(const Params& root, const std::string& path) {
+int check_dim(const Params& root, const std::string& path, const std::vector<std::string>& sets) {
   Model<D> model = build_model<D>(root);
   auto& sim = *model.sim;
   sim.initialize();
   fmt::print("scenario {}: dimension {}{}\n", path, D, sim.axisymmetric ? " (axisymmetric)" : "");
+  for (const auto& s : sets) fmt::print("  override --set {}\n", s);
   const char* mass_unit = D == 3 || sim.axisymmetric ? "kg" : (D == 2 ? "kg/m" : "kg/m2");
   double mass = 0.0;
   size_t n = 0;
@@ -127,11 +131,12 @@ int check_dim(const Params& root, const std::string& path) {
 }
 
 template <int D>
-int estimate_dim(const Params& root, const std::string& path) {
+int estimate_dim(const Params& root, const std::string& path, const std::vector<std::string>& sets) {
   Model<D> model = build_model<D>(root);
   model.sim->initialize();
   const auto lines = scenario_estimates<D>(root, model);
   fmt::print("engineering estimates for {} (analysis/engineering_formulas.hpp)\n", path);
+  for (const auto& s : sets) fmt::print("  override --set {}\n", s);
   if (lines.empty()) fmt::print("  none: no [[charges]] and no ogive [[rigid_bodies]] in contact with an SPH target\n");
   for (const auto& l : lines) {
     if (std::isnan(l.value)) fmt::print("  {}: {}: {}\n", l.subject, l.formula, l.note);
@@ -139,6 +144,14 @@ int estimate_dim(const Params& root, const std::string& path) {
   }
   return 0;
 }
+
+template <int D> struct BuildF {
+  static int go(const Params& r) {
+    Model<D> model = build_model<D>(r);
+    model.sim->initialize();
+    return 0;
+  }
+};
 
 template <template <int> class F>
 int dispatch(const Params& root, int dim, auto&&... args) {
@@ -149,8 +162,12 @@ int dispatch(const Params& root, int dim, auto&&... args) {
   }
 }
 template <int D> struct RunF { static int go(const Params& r, const RunArgs& a) { return run_dim<D>(r, a); } };
-template <int D> struct EstimateF { static int go(const Params& r, const std::string& p) { return estimate_dim<D>(r, p); } };
-template <int D> struct CheckF { static int go(const Params& r, const std::string& p) { return check_dim<D>(r, p); } };
+template <int D> struct EstimateF {
+  static int go(const Params& r, const std::string& p, const std::vector<std::string>& s) { return estimate_dim<D>(r, p, s); }
+};
+template <int D> struct CheckF {
+  static int go(const Params& r, const std::string& p, const std::vector<std::string>& s) { return check_dim<D>(r, p, s); }
+};
 
 }  // namespace
 
@@ -158,9 +175,10 @@ namespace {
 /// Read the scenario and run `body(root, dimension)`, turning errors into one message and an
 /// exit code: 2 bad input (nothing written), 3 numerical failure, 1 anything else.
 template <class F>
-int guarded(const std::string& scenario, const char* numerical_prefix, F&& body) {
+int guarded(const std::string& scenario, const std::vector<std::string>& sets, const char* numerical_prefix, F&& body) {
   try {
-    const Params root = read_toml_params(scenario);
+    Params root = read_toml_params(scenario);
+    apply_overrides(root, sets);  // --set KEY=VALUE; unknown keys fail in build_model's finish()
     return body(root, read_header(root).dimension);
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
@@ -179,18 +197,24 @@ int run_scenario(const RunArgs& args_in) {
   RunArgs args = args_in;
   if (args.threads > 0) omp_set_num_threads(args.threads);
   if (args.out_dir.empty()) args.out_dir = "results/" + std::filesystem::path(args.scenario).stem().string();
-  return guarded(args.scenario, "ERROR TERMINATION: ",
+  return guarded(args.scenario, args.sets, "ERROR TERMINATION: ",
                  [&](const Params& root, int dim) { return dispatch<RunF>(root, dim, args); });
 }
 
-int check_scenario(const std::string& scenario) {
-  return guarded(scenario, "error: initial state is not valid: ",
-                 [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario); });
+void validate_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+  Params root = read_toml_params(scenario);
+  apply_overrides(root, sets);
+  dispatch<BuildF>(root, read_header(root).dimension);
 }
 
-int estimate_scenario(const std::string& scenario) {
-  return guarded(scenario, "error: initial state is not valid: ",
-                 [&](const Params& root, int dim) { return dispatch<EstimateF>(root, dim, scenario); });
+int check_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+  return guarded(scenario, sets, "error: initial state is not valid: ",
+                 [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario, sets); });
+}
+
+int estimate_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+  return guarded(scenario, sets, "error: initial state is not valid: ",
+                 [&](const Params& root, int dim) { return dispatch<EstimateF>(root, dim, scenario, sets); });
 }
 
 }  // namespace bastion

@@ -1,6 +1,7 @@
 #pragma once
 // `bastion run`, `bastion check` and `bastion estimate` (engineering formulas for the scenario).
 #include <string>
+#include <vector>
 
 namespace bastion {
 
@@ -9,11 +10,15 @@ struct RunArgs {
   std::string out_dir;  // default: results/<scenario stem>
   int threads = 0;      // 0 = OpenMP default
   bool quiet = false;
+  std::vector<std::string> sets;  // --set KEY=VALUE overrides (io/overrides.hpp), in order
 };
 
 /// Exit codes: 0 normal, 2 bad input (nothing written), 3 numerical failure, 1 other error.
 int run_scenario(const RunArgs& args);
-int check_scenario(const std::string& scenario);
-int estimate_scenario(const std::string& scenario);
+/// Read the scenario, apply the overrides and build the model (no output): throws InputError
+/// (or NumericalError for an invalid initial state) as `bastion check` would report it.
+void validate_scenario(const std::string& scenario, const std::vector<std::string>& sets);
+int check_scenario(const std::string& scenario, const std::vector<std::string>& sets = {});
+int estimate_scenario(const std::string& scenario, const std::vector<std::string>& sets = {});
 
 }  // namespace bastion

@@ -37,6 +37,81 @@ void Params::set_path(const std::string& dotted_key, Value v, SourceLoc loc) {
   (*sub)->set_path(dotted_key.substr(dot + 1), std::move(v), std::move(loc));
 }
 
+void Params::override_path(const std::string& path, Value v, SourceLoc loc) {
+  const auto dot = path.find('.');
+  std::string part = path.substr(0, dot);
+  const std::string rest = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+  std::string select;  // "" or what stood in [..]
+  if (const auto lb = part.find('['); lb != std::string::npos) {
+    if (part.back() != ']' || lb == 0)
+      throw InputError(loc, key_path(part), "expected key or key[index] or key[name] between the dots");
+    select = part.substr(lb + 1, part.size() - lb - 2);
+    part = part.substr(0, lb);
+    if (select.empty()) throw InputError(loc, key_path(part), "empty [] selector: expected an index or a name");
+  }
+  if (part.empty() || part.find_first_of("[] =") != std::string::npos)
+    throw InputError(loc, key_path(part), fmt::format("\"{}\" is not a key path (e.g. run.end_time, bodies[0].spacing)", path));
+  if (rest.empty() && select.empty()) {  // the value itself
+    auto it = entries_.find(part);
+    if (it != entries_.end()) {
+      const Value& old = it->second.value;
+      const auto* empty = std::get_if<std::vector<double>>(&v);
+      const bool old_array = old.index() == 3 || old.index() >= 5;
+      const bool fits = old.index() == v.index() || (empty && empty->empty() && old_array) ||
+                        (old.index() == 6 && v.index() == 3 && std::get<std::vector<double>>(v).empty());
+      if (!fits)
+        throw InputError(loc, key_path(part),
+                         fmt::format("found {}, but the scenario ({}) holds {} here", type_name(v), it->second.loc.str(),
+                                     type_name(old)));
+    }
+    set(part, std::move(v), std::move(loc));
+    return;
+  }
+  if (rest.empty())
+    throw InputError(loc, key_path(part + "[" + select + "]"), "expected a key after the selector, e.g. [0].name");
+  if (!select.empty()) {
+    auto it = entries_.find(part);
+    auto* list = it == entries_.end() ? nullptr : std::get_if<std::vector<std::shared_ptr<Params>>>(&it->second.value);
+    if (!list) {
+      if (auto* one = it == entries_.end() ? nullptr : std::get_if<std::shared_ptr<Params>>(&it->second.value);
+          one && (select == "0")) {
+        (*one)->override_path(rest, std::move(v), std::move(loc));
+        return;
+      }
+      throw InputError(loc, key_path(part),
+                       it == entries_.end() ? std::string("missing: the scenario has no such array of tables")
+                                            : fmt::format("found {}, expected an array of tables", type_name(it->second.value)));
+    }
+    const bool is_index = select.find_first_not_of("0123456789") == std::string::npos;
+    std::shared_ptr<Params> target;
+    std::vector<std::string> names;
+    for (size_t i = 0; i < list->size(); ++i) {
+      const Params& t = *(*list)[i];
+      auto n = t.entries_.find("name");
+      const std::string* name = n == t.entries_.end() ? nullptr : std::get_if<std::string>(&n->second.value);
+      if (name) names.push_back(*name);
+      if (is_index ? std::stoul(select) == i : (name && *name == select)) target = (*list)[i];
+    }
+    if (!target)
+      throw InputError(loc, key_path(part + "[" + select + "]"),
+                       is_index ? fmt::format("index out of range: the scenario has {} [[{}]] (indices from 0)", list->size(), part)
+                                : fmt::format("no [[{}]] with name = \"{}\" (names: {})", part, select, fmt::join(names, ", ")));
+    target->override_path(rest, std::move(v), std::move(loc));
+    return;
+  }
+  auto it = entries_.find(part);
+  if (it == entries_.end()) {
+    set(part, std::make_shared<Params>(key_path(part), loc), loc);
+    it = entries_.find(part);
+  }
+  auto* sub = std::get_if<std::shared_ptr<Params>>(&it->second.value);
+  if (!sub)
+    throw InputError(loc, key_path(part),
+                     fmt::format("found {} in the scenario ({}), expected a table (while setting {})",
+                                 type_name(it->second.value), it->second.loc.str(), path));
+  (*sub)->override_path(rest, std::move(v), std::move(loc));
+}
+
 void Params::merge(const Params& over) {
   for (const auto& [k, e] : over.entries_) {
     auto it = entries_.find(k);

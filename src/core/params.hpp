@@ -35,6 +35,12 @@ class Params {
   void set(const std::string& key, Value v, SourceLoc loc);
   /// Set a dotted key path ("eos.gamma"), creating the sub-tables on the way (presets, tests).
   void set_path(const std::string& dotted_key, Value v, SourceLoc loc);
+  /// Override one value from outside the file (`bastion run --set`): a dotted path whose parts
+  /// may select one table of an array of tables by index or by its `name` key, e.g.
+  /// "run.end_time", "bodies[0].spacing", "charges[main].position". An existing key keeps its
+  /// kind (a number stays a number; an empty array fits any array); a new key is accepted here
+  /// and, like a typo in the file, rejected by finish() when no builder reads it.
+  void override_path(const std::string& path, Value v, SourceLoc loc);
   /// Copy every entry of `over` into this table, replacing existing ones (scenario overrides preset).
   void merge(const Params& over);
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -44,12 +45,18 @@ RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listin
   for (const auto& u : gauge_quantity_units()) units += (units.empty() ? "" : " ") + u;
   std::vector<std::string> cols{"time"};
   for (const auto& q : gauge_quantities()) cols.push_back(q);
+  cols.push_back("overpressure");  // p - p(t = 0), Pa
+  cols.push_back("impulse");       // integral of the positive overpressure, Pa s
+  units += " Pa Pa.s";
+  if (model_.sim->sph) x0_by_id_ = initial_positions(model_.sim->sph->p);
   for (const auto& g : model_.gauges) {
     const auto& x = g.position();
     std::string pos;
     for (int k = 0; k < D; ++k) pos += fmt::format("{}{:.6g}", k ? ", " : "", x[k]);
     gauge_csv_.emplace_back(dir_ + "/gauge_" + g.name() + ".csv",
-                            fmt::format("gauge {} at fixed point [{}] m, SPH-interpolated", g.name(), pos),
+                            g.follows() ? fmt::format("gauge {} follows particle {}, initially at [{}] m", g.name(),
+                                                      g.particle_id(), pos)
+                                        : fmt::format("gauge {} at fixed point [{}] m, SPH-interpolated", g.name(), pos),
                             "s, " + units, cols);
     gauge_peak_.emplace_back(gauge_quantities().size(), 0.0);
     gauge_peak_time_.emplace_back(gauge_quantities().size(), 0.0);
@@ -66,6 +73,7 @@ RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listin
                                  g.units(), c);
     }
   }
+  gauge_measures_.resize(model_.gauges.size() + model_.fe_gauges.size());
 }
 
 template <int D>
@@ -90,7 +98,7 @@ void RunOutput<D>::write_fields() {
   const auto& p = sph.p;
   const size_t n = p.n_real;
   std::vector<std::array<double, 3>> pts(n);
-  std::vector<double> vel(3 * n, 0.0), stress(6 * n), rho(n), pr(n), ie(n), h(n), c(n);
+  std::vector<double> vel(3 * n, 0.0), disp(3 * n, 0.0), stress(6 * n), rho(n), pr(n), ie(n), h(n), c(n), mass(n);
   std::vector<int32_t> mat(n), body(n), id(n);
   std::vector<uint8_t> status(n);
   for (size_t i = 0; i < n; ++i) {
@@ -98,7 +106,9 @@ void RunOutput<D>::write_fields() {
     for (int k = 0; k < D; ++k) {
       pts[i][k] = p.x[i][k];
       vel[3 * i + k] = p.v[i][k];
+      if (p.id[i] < x0_by_id_.size()) disp[3 * i + k] = p.x[i][k] - x0_by_id_[p.id[i]][k];
     }
+    mass[i] = p.m[i];
     for (int k = 0; k < 6; ++k) stress[6 * i + k] = p.pt.s[i][k] - (k < 3 ? p.pt.p[i] : 0.0);
     rho[i] = p.pt.rho[i]; pr[i] = p.pt.p[i]; ie[i] = p.pt.e[i]; h[i] = p.h[i]; c[i] = p.pt.c[i];
     mat[i] = p.material[i]; body[i] = p.body[i]; id[i] = static_cast<int32_t>(p.id[i]);
@@ -107,7 +117,8 @@ void RunOutput<D>::write_fields() {
   std::vector<vtk::DataArray> arrays{
       {"velocity", 3, vel}, {"density", 1, rho}, {"pressure", 1, pr}, {"internal_energy", 1, ie},
       {"smoothing_length", 1, h}, {"sound_speed", 1, c}, {"stress", 6, stress}, {"material_id", 1, mat},
-      {"body_id", 1, body}, {"particle_id", 1, id}, {"status", 1, status}};
+      {"body_id", 1, body}, {"particle_id", 1, id}, {"status", 1, status},
+      {"mass", 1, mass}, {"displacement", 3, disp}};
   std::set<std::string> fields;
   for (const auto& m : sph.materials())
     for (const auto& f : m->state_fields()) fields.insert(f);
@@ -181,18 +192,31 @@ void RunOutput<D>::write_history() {
     if (matsum_) matsum_->row(matsum_row(*model_.fe, sim.time));
     for (size_t g = 0; g < model_.fe_gauges.size(); ++g) {
       auto vals = model_.fe_gauges[g].sample(*model_.fe);
+      gauge_measures_[model_.gauges.size() + g].add(model_.fe_gauges[g].measure(*model_.fe, sim.time));
       vals.insert(vals.begin(), sim.time);
       fe_gauge_csv_[g].row(vals);
     }
   }
   if (!sim.sph) return;
+  const auto& q = gauge_quantities();
+  auto col = [&](const char* name) { return static_cast<size_t>(std::find(q.begin(), q.end(), name) - q.begin()); };
+  static const size_t iv = col("vx"), iu = col("ux"), is = col("sxx"), ip = col("pressure");
   for (size_t g = 0; g < model_.gauges.size(); ++g) {
-    auto vals = model_.gauges[g].sample(*sim.sph);
+    auto vals = model_.gauges[g].sample(*sim.sph, x0_by_id_);
     for (size_t k = 0; k < vals.size(); ++k)
       if (std::abs(vals[k]) > std::abs(gauge_peak_[g][k])) {
         gauge_peak_[g][k] = vals[k];
         gauge_peak_time_[g][k] = sim.time;
       }
+    GaugeSample s;
+    s.time = sim.time;
+    for (int k = 0; k < 3; ++k) s.velocity[k] = vals[iv + k], s.displacement[k] = vals[iu + k];
+    for (int k = 0; k < 6; ++k) s.stress[k] = vals[is + k];
+    s.pressure = vals[ip];
+    auto& m = gauge_measures_[g];
+    m.add(s);
+    vals.push_back(m.last_overpressure());
+    vals.push_back(m.impulse);
     vals.insert(vals.begin(), sim.time);
     gauge_csv_[g].row(vals);
   }
@@ -204,6 +228,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   nlohmann::json j;
   j["bastion_version"] = BASTION_VERSION;
   j["title"] = sim.run.title;
+  j["overrides"] = overrides_;
   j["dimension"] = D;
   j["axisymmetric"] = sim.axisymmetric;
   j["termination"] = normal ? "NORMAL" : "ERROR";
@@ -221,12 +246,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   if (wall_s > 0.0 && sim.sph)
     j["particle_steps_per_second"] = static_cast<double>(sim.sph->p.n_real) * sim.cycle / wall_s;
   nlohmann::json gauges = nlohmann::json::object();
-  for (size_t g = 0; g < model_.gauges.size(); ++g) {
-    nlohmann::json peaks = nlohmann::json::object();
-    for (size_t k = 0; k < gauge_quantities().size(); ++k)
-      peaks[gauge_quantities()[k]] = {{"peak", gauge_peak_[g][k]}, {"time_s", gauge_peak_time_[g][k]}};
-    gauges[model_.gauges[g].name()] = peaks;
-  }
+  gauge_measurements(gauges);
   j["gauges"] = gauges;
   nlohmann::json est = nlohmann::json::array();  // bastion estimate's lines (analysis/estimates.hpp)
   for (const auto& l : estimates_) {
@@ -255,6 +275,59 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
     out << j.dump(2) << "\n";
   }
   std::filesystem::rename(tmp, dir_ + "/summary.json");
+}
+
+template <int D>
+void RunOutput<D>::gauge_measurements(nlohmann::json& gauges) const {
+  static const char* ax[3] = {"x", "y", "z"};
+  static const char* sc[6] = {"xx", "yy", "zz", "xy", "yz", "zx"};
+  // Stress components that can be non-zero: 1D xx; 2D xx, yy, zz (hoop or plane strain), xy; 3D all.
+  const int ns = D == 1 ? 1 : (D == 2 ? 4 : 6);
+  auto peak = [](const Peak& p, const char* unit) {
+    return nlohmann::json{{"value", p.value}, {"time_s", p.time}, {"unit", unit}};
+  };
+  for (size_t g = 0; g < gauge_measures_.size(); ++g) {
+    const bool sph = g < model_.gauges.size();
+    const std::string name = sph ? model_.gauges[g].name() : model_.fe_gauges[g - model_.gauges.size()].name();
+    nlohmann::json o = nlohmann::json::object();
+    if (sph) {  // the per-quantity peaks as before: {"peak": signed largest |value|, "time_s"}
+      for (size_t k = 0; k < gauge_quantities().size(); ++k)
+        o[gauge_quantities()[k]] = {{"peak", gauge_peak_[g][k]}, {"time_s", gauge_peak_time_[g][k]}};
+      o["kind"] = model_.gauges[g].follows() ? "sph_particle" : "sph_fixed";
+    } else {
+      const auto& fg = model_.fe_gauges[g - model_.gauges.size()];
+      using K = typename FeGauge<D>::Kind;
+      o["kind"] = fg.kind() == K::Node ? "fe_node" : fg.kind() == K::Element ? "fe_element"
+                                         : (fg.follows() ? "fe_point_material" : "fe_point_fixed");
+      o["where"] = fg.where();
+    }
+    const GaugeMeasures& m = gauge_measures_[g];
+    o["peak_velocity"] = peak(m.speed, "m/s");
+    o["peak_displacement"] = peak(m.displacement, "m");
+    for (int k = 0; k < D; ++k) {
+      o[fmt::format("peak_velocity_{}", ax[k])] = peak(m.velocity_c[k], "m/s");
+      o[fmt::format("peak_displacement_{}", ax[k])] = peak(m.displacement_c[k], "m");
+      o[fmt::format("residual_displacement_{}", ax[k])] = {{"value", m.residual_displacement[k]}, {"unit", "m"}};
+    }
+    o["residual_displacement"] = {{"value", norm(m.residual_displacement)},
+                                  {"components", std::vector<double>(m.residual_displacement.c.begin(),
+                                                                     m.residual_displacement.c.begin() + D)},
+                                  {"time_s", m.last_time}, {"unit", "m"}};
+    std::string line = fmt::format("gauge {}: peak velocity {:.4g} m/s at {:.4g} s, peak displacement {:.4g} m at {:.4g} s, "
+                                   "residual displacement {:.4g} m", name, m.speed.value, m.speed.time,
+                                   m.displacement.value, m.displacement.time, norm(m.residual_displacement));
+    if (m.has_stress) {
+      for (int k = 0; k < ns; ++k) o[fmt::format("peak_stress_{}", sc[k])] = peak(m.stress[k], "Pa");
+      o["peak_pressure"] = peak(m.pressure, "Pa");
+      o["peak_overpressure"] = peak(m.overpressure, "Pa");
+      o["initial_pressure"] = {{"value", m.pressure0}, {"unit", "Pa"}};
+      o["impulse"] = {{"value", m.impulse}, {"unit", "Pa s"}};
+      line += fmt::format(", peak stress_xx {:.4g} Pa at {:.4g} s, peak overpressure {:.4g} Pa, impulse {:.4g} Pa s",
+                          m.stress[0].value, m.stress[0].time, m.overpressure.value, m.impulse);
+    }
+    gauges[name] = o;
+    listing_.line(line);
+  }
 }
 
 template class RunOutput<1>;

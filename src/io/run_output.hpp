@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "analysis/estimates.hpp"
+#include "analysis/gauge_measures.hpp"
 #include "io/csv_writer.hpp"
 #include "io/pvd.hpp"
 #include "model/build.hpp"
@@ -43,6 +46,8 @@ class RunOutput {
   void write_history();
   /// Engineering estimates to list in summary.json beside the run's own results.
   void set_estimates(std::vector<EstimateLine> lines) { estimates_ = std::move(lines); }
+  /// The run's --set KEY=VALUE overrides, recorded in summary.json ("overrides").
+  void set_overrides(std::vector<std::string> sets) { overrides_ = std::move(sets); }
   /// summary.json; status "normal" or the error text.
   void write_summary(bool normal, const std::string& message, double wall_s);
   const std::string& dir() const { return dir_; }
@@ -58,7 +63,12 @@ class RunOutput {
   std::unique_ptr<io::CsvWriter> matsum_;  // per FE part energies and momentum (fem/fe_output.hpp)
   std::vector<std::vector<double>> gauge_peak_;  // largest |value| per gauge and quantity
   std::vector<std::vector<double>> gauge_peak_time_;
+  std::vector<GaugeMeasures> gauge_measures_;     // SPH gauges, then FE gauges (analysis/gauge_measures.hpp)
+  std::vector<Vec<D>> x0_by_id_;                  // initial particle positions (displacement output)
+  /// Per-gauge measurements as JSON objects and listing lines (write_summary).
+  void gauge_measurements(nlohmann::json& gauges) const;
   std::vector<EstimateLine> estimates_;
+  std::vector<std::string> overrides_;
   int frames_ = 0;
 };
 

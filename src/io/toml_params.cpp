@@ -95,6 +95,16 @@ Params parse_toml_params(const std::string& text, const std::string& name) {
   }
 }
 
+Params::Value parse_toml_value(const std::string& text, const std::string& name) {
+  try {
+    const toml::table t = toml::parse("v = " + text, name);
+    if (t.size() != 1 || !t.contains("v")) throw InputError(SourceLoc{name}, "", fmt::format("\"{}\" is not one TOML value", text));
+    return convert_value(*t.get("v"), "v", name);
+  } catch (const toml::parse_error& e) {
+    throw InputError(SourceLoc{name}, "", fmt::format("\"{}\" is not a TOML value: {}", text, e.description()));
+  }
+}
+
 Params read_toml_params(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path}, "", "cannot open the scenario file");

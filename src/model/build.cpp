@@ -294,7 +294,15 @@ Model<D> build_model(const Params& scenario) {
       model.fe_gauges.push_back(read_fe_gauge<D>(g, model.fe));
       continue;
     }
-    model.gauges.emplace_back(g.string("name"), read_vec<D>(g, "position"));
+    // SPH gauge: a fixed point, or (follow = true) the particle nearest it (solver/gauges.hpp).
+    Gauge<D> gauge(g.string("name"), read_vec<D>(g, "position"), g.boolean("follow", false));
+    if (!sim.sph) g.fail("position", "an SPH gauge (no `part`) in a model without SPH particles");
+    try {
+      gauge.attach(sim.sph->p, Kernel<D>::kSupport);
+    } catch (const std::invalid_argument& e) {
+      g.fail("position", e.what());
+    }
+    model.gauges.push_back(std::move(gauge));
   }
 
   root.finish();

@@ -427,16 +427,39 @@ FeGauge<D> read_fe_gauge(const Params& g, const FeBody<D>* body) {
   } else {
     const int pi = body ? body->part_index(part) : -1;
     if (pi < 0) g.fail("part", fmt::format("found \"{}\", expected a part defined under [[parts]]", part));
-    const int given = (g.has("node_near") ? 1 : 0) + (g.has("element_near") ? 1 : 0) + (g.has("node_set") ? 1 : 0);
-    if (given != 1) g.fail("node_near", "expected exactly one of node_near, element_near or node_set");
+    const int given = (g.has("node_near") ? 1 : 0) + (g.has("element_near") ? 1 : 0) + (g.has("node_set") ? 1 : 0) +
+                      (g.has("position") ? 1 : 0);
+    if (given != 1) g.fail("node_near", "expected exactly one of node_near, element_near, node_set or position");
     auto fmt_x = [](const Vec<D>& x) {
       std::string s;
       for (int k = 0; k < D; ++k) s += fmt::format("{}{:.6g}", k ? ", " : "", x[k]);
       return s;
     };
+    // Size of an element: its largest corner-to-corner distance at the start, m.
+    auto element_size = [&](const FeBlock& b, size_t e) {
+      const int npe = b.nodes_per();
+      double s = 0.0;
+      for (int a = 0; a < npe; ++a)
+        for (int c = a + 1; c < npe; ++c)
+          s = std::max(s, norm(body->nodes.x0[b.conn[e * npe + a]] - body->nodes.x0[b.conn[e * npe + c]]));
+      return s;
+    };
+    if (g.has("position")) {  // a point of the part: attached (follow) or fixed in space
+      const Vec<D> p = read_vec<D>(g, "position");
+      const bool follow = g.boolean("follow", true);
+      const auto [who, xi] = locate_point<D>(*body, pi, p, false);
+      if (who == static_cast<size_t>(-1))
+        g.fail("position", fmt::format("[{}] lies in no quad or hex element of part {}: the gauge is outside the part",
+                                       fmt_x(p), part));
+      return FeGauge<D>(name, who, xi, p, pi, follow,
+                        fmt::format("point [{}] m of part {} ({}; element {} at the start)", fmt_x(p), part,
+                                    follow ? "follows the material" : "fixed in space", who + 1));
+    }
+    if (g.has("follow") && !g.boolean("follow", true))
+      g.fail("follow", "node and element gauges follow their material; for a point fixed in space give `position`");
     if (g.has("element_near")) {
       const Vec<D> p = read_vec<D>(g, "element_near");
-      double best = kInf;
+      double best = kInf, size = 0.0;
       size_t who = 0;
       Vec<D> at{};
       for (const auto& b : body->blocks) {
@@ -446,32 +469,46 @@ FeGauge<D> read_fe_gauge(const Params& g, const FeBody<D>* body) {
           Vec<D> c{};
           for (int k = 0; k < npe; ++k) c += (1.0 / npe) * body->nodes.x0[b.conn[e * npe + k]];
           const double d = norm2(c - p);
-          if (d < best) { best = d; who = b.global_offset + e; at = c; }
+          if (d < best) { best = d; who = b.global_offset + e; at = c; size = element_size(b, e); }
         }
       }
+      if (std::sqrt(best) > size)
+        g.fail("element_near", fmt::format("[{}] is {:.4g} m from the nearest element centre of part {}, farther than "
+                                           "the element's size {:.4g} m: the gauge is outside the part",
+                                           fmt_x(p), std::sqrt(best), part, size));
       return FeGauge<D>(name, FeGauge<D>::Kind::Element, who,
                         fmt::format("element {} of part {}, centre at [{}] m", who + 1, part, fmt_x(at)));
     }
-    std::vector<uint8_t> mine(body->nodes.size(), 0);
+    std::vector<double> node_size(body->nodes.size(), 0.0);  // largest size of the part's elements at a node
     for (const auto& b : body->blocks)
       if (b.part == pi)
-        for (int n : b.conn) mine[n] = 1;
+        for (size_t e = 0; e < b.size(); ++e) {
+          const double sz = element_size(b, e);
+          for (int a = 0; a < b.nodes_per(); ++a) {
+            double& ns = node_size[b.conn[e * b.nodes_per() + a]];
+            ns = std::max(ns, sz);
+          }
+        }
     size_t who = body->nodes.size();
     if (g.has("node_set")) {
       const std::string set = g.string("node_set");
       const auto* ids = body->find_node_set(part, set);
       if (ids)
         for (int n : *ids)
-          if (mine[n]) { who = n; break; }
+          if (node_size[n] > 0.0) { who = n; break; }
       if (who == body->nodes.size()) g.fail("node_set", fmt::format("found \"{}\", expected a node set with a node of part {}", set, part));
     } else {
       const Vec<D> p = read_vec<D>(g, "node_near");
       double best = kInf;
-      for (size_t i = 0; i < mine.size(); ++i) {
-        if (!mine[i]) continue;
+      for (size_t i = 0; i < node_size.size(); ++i) {
+        if (!(node_size[i] > 0.0)) continue;
         const double d = norm2(body->nodes.x0[i] - p);
         if (d < best) { best = d; who = i; }
       }
+      if (who < node_size.size() && std::sqrt(best) > node_size[who])
+        g.fail("node_near", fmt::format("[{}] is {:.4g} m from the nearest node of part {}, farther than its elements' "
+                                        "size {:.4g} m: the gauge is outside the part",
+                                        fmt_x(p), std::sqrt(best), part, node_size[who]));
     }
     return FeGauge<D>(name, FeGauge<D>::Kind::Node, who,
                       fmt::format("node {} of part {}, initially at [{}] m", who + 1, part, fmt_x(body->nodes.x0[who])));

@@ -37,7 +37,7 @@ r.Update()
 out = r.GetOutput()
 check(out.GetNumberOfPoints() == expected, "last .vtp has %d points (expected %d)" % (out.GetNumberOfPoints(), expected))
 want = {"velocity": 3, "density": 1, "pressure": 1, "internal_energy": 1, "smoothing_length": 1,
-        "material_id": 1, "stress": 6}
+        "material_id": 1, "stress": 6, "mass": 1, "displacement": 3}
 pd = out.GetPointData()
 for name, comps in want.items():
     a = pd.GetArray(name)
@@ -45,7 +45,7 @@ for name, comps in want.items():
     if a is not None:
         v = vtk_to_numpy(a)
         check(all(math.isfinite(x) for x in v.ravel()), "array %s finite" % name)
-for name in ("density", "smoothing_length"):
+for name in ("density", "smoothing_length", "mass"):
     v = vtk_to_numpy(pd.GetArray(name))
     check(v.min() > 0, "%s > 0" % name)
 s = json.load(open(os.path.join(run, "summary.json")))

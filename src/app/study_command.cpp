@@ -1,0 +1,174 @@
+#include "app/study_command.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "app/run_command.hpp"
+#include "app/tool_path.hpp"
+#include "core/error.hpp"
+#include "io/study_file.hpp"
+#include "io/study_table.hpp"
+#include "study/case_runner.hpp"
+
+namespace bastion {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct StudyArgs {
+  std::string file;
+  int jobs = 1;
+  std::string out;
+  bool no_plots = false;
+};
+
+struct PlotArgs {
+  std::string dir;
+  std::string out;
+};
+
+std::string self_exe() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the bastion executable (/proc/self/exe)");
+  return exe.string();
+}
+
+/// python3 tools/bastion_plot.py ARGS; returns its exit status (127: script not found).
+int run_plot_script(const std::vector<std::string>& args) {
+  const std::string script = find_tool("bastion_plot.py");
+  if (script.empty()) {
+    fmt::print(stderr, "error: bastion_plot.py not found beside the binary (tools/) nor in share/bastion/tools\n");
+    return 127;
+  }
+  std::string cmd = "/usr/bin/python3 " + shell_quote(script);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
+}
+
+int run_study(const StudyArgs& a) {
+  StudySpec spec;
+  try {
+    spec = read_study(a.file);
+    if (!a.out.empty()) spec.out = a.out;
+    // Every case is read, overridden and built before anything runs or is written: a case
+    // naming a missing key fails here, naming the case and the key.
+    for (const auto& c : spec.cases) {
+      try {
+        validate_scenario(spec.base, c.sets);
+      } catch (const InputError& e) {
+        throw InputError(SourceLoc{a.file}, "", fmt::format("case {}: {}", c.name, e.what()));
+      }
+    }
+  } catch (const InputError& e) {
+    fmt::print(stderr, "error: {}\nnothing run, nothing written\n", e.what());
+    return 2;
+  } catch (const NumericalError& e) {
+    fmt::print(stderr, "error: initial state is not valid: {}\nnothing run, nothing written\n", e.what());
+    return 2;
+  }
+  fs::create_directories(spec.out + "/logs");
+  const int jobs = std::max(1, std::min<int>(a.jobs, static_cast<int>(spec.cases.size())));
+  const int threads = spec.threads > 0 ? spec.threads : std::max(1, omp_get_num_procs() / jobs);
+  fmt::print("study {}: base {}, {} case(s), {} at once, {} thread(s) each -> {}\n", a.file, spec.base,
+             spec.cases.size(), jobs, threads, spec.out);
+  std::vector<ChildJob> children;
+  const std::string exe = self_exe();
+  for (const auto& c : spec.cases) {
+    ChildJob j;
+    j.argv = {exe, "run", spec.base, "--out", spec.out + "/" + c.name, "--threads", std::to_string(threads), "--quiet"};
+    for (const auto& s : c.sets) {
+      j.argv.push_back("--set");
+      j.argv.push_back(s);
+    }
+    j.log = spec.out + "/logs/" + c.name + ".log";
+    children.push_back(std::move(j));
+  }
+  const auto codes = run_children(children, jobs, [&](size_t k, int code) {
+    fmt::print("  case {}: {} (log {})\n", spec.cases[k].name,
+               code == 0 ? "NORMAL TERMINATION" : fmt::format("exit code {}", code), children[k].log);
+    std::fflush(stdout);
+  });
+  // The table: each case's measurements from its summary.json.
+  std::vector<StudyRow> rows;
+  std::vector<std::string> columns;
+  for (size_t k = 0; k < spec.cases.size(); ++k) {
+    StudyRow r;
+    r.name = spec.cases[k].name;
+    r.sets = spec.cases[k].sets;
+    r.exit_code = codes[k];
+    const std::string summary = spec.out + "/" + r.name + "/summary.json";
+    std::ifstream in(summary);
+    if (in) {
+      try {
+        const nlohmann::json j = nlohmann::json::parse(in);
+        for (const auto& m : spec.measurements) collect_measurement(j, m, r, columns);
+      } catch (const nlohmann::json::exception& e) {
+        fmt::print(stderr, "warning: case {}: unreadable {}: {}\n", r.name, summary, e.what());
+      }
+    }
+    rows.push_back(std::move(r));
+  }
+  if (!spec.default_measurements)  // a named measurement no case has is worth a word
+    for (const auto& m : spec.measurements) {
+      bool found = false;
+      for (const auto& c : columns) found |= c.rfind(m.substr(0, m.find('*')), 0) == 0;
+      if (!found) fmt::print(stderr, "warning: measurement {} is in no case's summary.json\n", m);
+    }
+  write_study_tables(spec.out, fmt::format("Study {} (base {})", a.file, spec.base), rows, columns);
+  fmt::print("table: {}/study.csv, {}/study.md\n", spec.out, spec.out);
+  if (!a.no_plots) {
+    std::vector<std::string> args{"--overlay", "--out", spec.out + "/plots"};
+    for (const auto& g : spec.plot_gauges) args.insert(args.end(), {"--gauge", g});
+    for (size_t k = 0; k < spec.cases.size(); ++k)
+      if (fs::exists(spec.out + "/" + spec.cases[k].name + "/glstat.csv"))
+        args.push_back(spec.cases[k].name + "=" + spec.out + "/" + spec.cases[k].name);
+    if (run_plot_script(args) == 0) fmt::print("plots: {}/plots\n", spec.out);
+    else fmt::print(stderr, "warning: the overlay plots failed (python3-matplotlib installed?)\n");
+  }
+  int worst = 0;
+  for (int c : codes) worst = std::max(worst, c == 0 ? 0 : (c == 3 ? 3 : 1));
+  return worst;
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app) {
+  auto a = std::make_shared<StudyArgs>();
+  auto* cmd = app.add_subcommand("study", "run a base scenario over a table of cases, then one comparison table and "
+                                          "overlay plots (study file: see README)");
+  cmd->add_option("study", a->file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--jobs", a->jobs, "cases run at once, as child processes (default 1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--out", a->out, "output folder (default: the study file's [study] out)");
+  cmd->add_flag("--no-plots", a->no_plots, "write the tables only");
+  cmd->callback([a]() {
+    int rc = 1;
+    try {
+      rc = run_study(*a);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "bastion study: error: {}\n", e.what());
+    }
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+void add_plot_command(CLI::App& app) {
+  auto a = std::make_shared<PlotArgs>();
+  auto* cmd = app.add_subcommand("plot", "PNG plots of a run: gauge histories, energy balance, crater profile, damage map");
+  cmd->add_option("result_dir", a->dir, "the run's output folder (bastion run --out)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", a->out, "folder for the PNG files (default RESULT_DIR/plots)");
+  cmd->callback([a]() {
+    const int rc = run_plot_script({"--out", a->out.empty() ? a->dir + "/plots" : a->out, a->dir});
+    if (rc != 0) throw CLI::RuntimeError(rc == 127 ? 1 : rc);
+  });
+}
+
+}  // namespace bastion
