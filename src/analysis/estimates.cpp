@@ -30,7 +30,9 @@ std::vector<EstimateLine> scenario_estimates(const Params& root, const Model<D>&
   std::vector<std::pair<std::string, Vec<D>>> gauges;
   for (const auto& g : model.gauges) gauges.push_back({g.name(), g.position()});
   for (const auto& gp : root.tables("gauges"))
-    if (gp->has("part") && gp->has("node_near")) gauges.push_back({gp->string("name"), read_vec<D>(*gp, "node_near")});
+    if (gp->has("part"))
+      for (const char* k : {"node_near", "element_near", "position"})
+        if (gp->has(k)) gauges.push_back({gp->string("name"), read_vec<D>(*gp, k)});
 
   const auto charges = root.tables("charges");
   for (size_t k = 0; k < charges.size(); ++k) {
