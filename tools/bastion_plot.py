@@ -10,8 +10,8 @@ Usage:
       (crater_profile.csv), particles_final.png (the last particles_*.vtp: final positions over
       the initial ones, needs python3-vtk), damage_map.png (the last fe_*.vtu with a damage array).
   bastion_plot.py --overlay --out DIR [--gauge NAME ...] CASE=RESULT_DIR ...
-      a study: one figure per gauge (velocity, displacement, stress; a line per case) and
-      energy.png with every case's energy error.
+      a study: one figure per gauge (velocity, displacement, stress; a line per case),
+      energy.png with every case's energy error, crater_profile.png where cases have one.
 The gauge CSVs are bastion's own (src/io/run_output.cpp, src/fem/fe_gauge.hpp): '#' title line,
 then a header; SPH gauges have vx.., ux.., sxx.., FE gauges velocity_x.., displacement_x..,
 stress_xx.. Which columns exist decides the panels.
@@ -298,6 +298,19 @@ def plot_overlay(cases, out, only):
         save(fig, os.path.join(out, f"gauge_{g}.png"), written)
     plot_energy({name: read_csv(os.path.join(run, "glstat.csv")) for name, run in cases
                  if os.path.exists(os.path.join(run, "glstat.csv"))}, out, written, "study")
+    profiles = {name: read_csv(os.path.join(run, "crater_profile.csv")) for name, run in cases
+                if os.path.exists(os.path.join(run, "crater_profile.csv"))}
+    profiles = {k: d for k, d in profiles.items() if d.get("x") and d.get("surface")}
+    if profiles:
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for name, d in profiles.items():
+            ax.plot(d["x"], d["surface"], label=name)
+        ax.set_xlabel("x or r (m)")
+        ax.set_ylabel("ground height at the end (m)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.set_title("crater profiles, the cases overlaid")
+        save(fig, os.path.join(out, "crater_profile.png"), written)
     return written
 
 

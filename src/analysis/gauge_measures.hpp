@@ -18,7 +18,7 @@ struct GaugeSample {
   Vec<3> displacement{};        // m, from the start (material gauges: of the material point)
   std::array<double, 6> stress{};  // Pa, total stress sigma = s - p I: xx, yy, zz, xy, yz, zx
   double pressure = 0.0;        // Pa (positive in compression)
-  bool has_stress = true;       // false for FE node gauges (a node carries no stress)
+  bool has_stress = true;       // false where no stress is known (an FE node with no quad / hex)
 };
 
 struct Peak {

@@ -127,10 +127,13 @@ std::vector<std::string> FeGauge<D>::columns() const {
     for (int k = 0; k < D; ++k) c.push_back(ax[k]);
     for (const char* q : {"displacement_", "velocity_", "acceleration_"})
       for (int k = 0; k < D; ++k) c.push_back(std::string(q) + ax[k]);
+    for (const char* q : {"stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_yz", "stress_zx"}) c.push_back(q);
   } else if (kind_ == Kind::Element) {
     for (const char* q : {"stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_yz", "stress_zx", "pressure",
                           "density", "plastic_strain", "damage", "status"})
       c.push_back(q);
+    for (const char* q : {"velocity_", "displacement_"})  // of the element centre (mean of its nodes)
+      for (int k = 0; k < D; ++k) c.push_back(std::string(q) + ax[k]);
   } else {
     for (int k = 0; k < D; ++k) c.push_back(ax[k]);
     for (const char* q : {"displacement_", "velocity_"})
@@ -145,7 +148,33 @@ std::vector<std::string> FeGauge<D>::columns() const {
 template <int D>
 std::string FeGauge<D>::units() const {
   if (kind_ == Kind::Point) return "s, m, m, m/s, Pa, Pa, kg/m3, -, -, -";
-  return kind_ == Kind::Node ? "s, m, m, m/s, m/s2" : "s, Pa, Pa, kg/m3, -, -, bits";
+  return kind_ == Kind::Node ? "s, m, m, m/s, m/s2, Pa" : "s, Pa, Pa, kg/m3, -, -, bits, m/s, m";
+}
+
+template <int D>
+std::array<double, 6> FeGauge<D>::node_stress(const FeBody<D>& body) const {
+  if (!adjacent_done_) {
+    adjacent_done_ = true;
+    for (size_t bi = 0; bi < body.blocks.size(); ++bi) {
+      const FeBlock& b = body.blocks[bi];
+      if (b.part != part_ || b.type == ElementType::Truss2) continue;
+      const int npe = b.nodes_per();
+      for (size_t e = 0; e < b.size(); ++e)
+        for (int a = 0; a < npe; ++a)
+          if (b.conn[e * npe + a] == static_cast<int>(index_)) adjacent_.push_back({bi, e});
+    }
+  }
+  std::array<double, 6> out{};
+  int live = 0;
+  for (const auto& [bi, e] : adjacent_) {
+    if (body.blocks[bi].pt.status[e] & kEroded) continue;
+    const Sym3 sg = body.element_stress(bi, e);
+    for (int k = 0; k < 6; ++k) out[k] += sg[k];
+    ++live;
+  }
+  if (live > 0)
+    for (auto& o : out) o /= live;
+  return out;
 }
 
 template <int D>
@@ -166,6 +195,7 @@ std::vector<double> FeGauge<D>::sample(const FeBody<D>& body) {
     for (int k = 0; k < D; ++k) v.push_back(n.x[index_][k] - n.x0[index_][k]);
     for (int k = 0; k < D; ++k) v.push_back(n.v[index_][k]);
     for (int k = 0; k < D; ++k) v.push_back(n.a[index_][k]);
+    for (double sk : node_stress(body)) v.push_back(sk);
     return v;
   }
   const auto [bi, e] = body.locate(index_);
@@ -178,6 +208,9 @@ std::vector<double> FeGauge<D>::sample(const FeBody<D>& body) {
     v.push_back(b.pt.eps_p[e]);
     v.push_back(b.pt.damage[e]);
     v.push_back(b.pt.status[e]);
+    const GaugeSample c = measure(body, 0.0);
+    for (int k = 0; k < D; ++k) v.push_back(c.velocity[k]);
+    for (int k = 0; k < D; ++k) v.push_back(c.displacement[k]);
     return v;
   }
   if (!follow_) covered_ = relocate(body);
@@ -212,7 +245,10 @@ GaugeSample FeGauge<D>::measure(const FeBody<D>& body, double time) const {
       s.velocity[k] = n.v[index_][k];
       s.displacement[k] = n.x[index_][k] - n.x0[index_][k];
     }
-    s.has_stress = false;
+    if (!adjacent_done_) (void)node_stress(body);
+    s.has_stress = !adjacent_.empty();
+    s.stress = node_stress(body);
+    s.pressure = -(s.stress[0] + s.stress[1] + s.stress[2]) / 3.0;
     return s;
   }
   const auto [bi, e] = body.locate(index_);

@@ -15,10 +15,12 @@
 // A point outside the part (node_near / element_near farther than the nearest element's size,
 // a position in no element) is an input error.
 // CSV columns (gauge_<name>.csv, after time):
-//   node:    x, y(, z) (m), displacement_x.. (m), velocity_x.. (m/s), acceleration_x.. (m/s2)
+//   node:    x, y(, z) (m), displacement_x.. (m), velocity_x.. (m/s), acceleration_x.. (m/s2),
+//            stress_xx.._zx (Pa: the mean over the part's live quads / hexes at the node)
 //   element: stress_xx, _yy, _zz, _xy, _yz, _zx (Pa, sigma = s - p I, global frame; trusses
 //            sigma_axial n n), pressure (Pa),
-//            density (kg/m3), plastic_strain (-), damage (-), status (PointStatus bits)
+//            density (kg/m3), plastic_strain (-), damage (-), status (PointStatus bits),
+//            velocity_x.. (m/s), displacement_x.. (m) of the element centre (mean of its nodes)
 //   point:   x, y(, z) (m, where the gauge is now), displacement_x.. (m), velocity_x.. (m/s),
 //            stress_xx.._zx (Pa), pressure (Pa), density (kg/m3), plastic_strain, damage (-),
 //            covered (1 while the point lies in the part)
@@ -43,8 +45,9 @@ template <int D>
 class FeGauge {
  public:
   enum class Kind { Node, Element, Point };
-  FeGauge(std::string name, Kind kind, size_t index, std::string where)
-      : name_(std::move(name)), kind_(kind), index_(index), where_(std::move(where)) {}
+  /// part: the part whose elements give a node gauge its stress (-1: none).
+  FeGauge(std::string name, Kind kind, size_t index, std::string where, int part = -1)
+      : name_(std::move(name)), kind_(kind), index_(index), where_(std::move(where)), part_(part) {}
   /// A Point gauge in element `global` at natural coordinates xi (found by locate_point).
   FeGauge(std::string name, size_t global, std::array<double, 3> xi, Vec<D> x, int part, bool follow, std::string where)
       : name_(std::move(name)), kind_(Kind::Point), index_(global), where_(std::move(where)), xi_(xi), x_(x),
@@ -66,6 +69,8 @@ class FeGauge {
  private:
   /// Point gauges: find the element of part_ holding x_ now (current positions).
   bool relocate(const FeBody<D>& body);
+  /// Node gauges: the mean stress of the part's live quads / hexes at the node, Pa.
+  std::array<double, 6> node_stress(const FeBody<D>& body) const;
   std::string name_;
   Kind kind_;
   size_t index_;
@@ -75,6 +80,8 @@ class FeGauge {
   int part_ = -1;
   bool follow_ = true;
   bool covered_ = true;
+  mutable std::vector<std::pair<size_t, size_t>> adjacent_;  // node gauges: (block, element) at the node
+  mutable bool adjacent_done_ = false;
 };
 
 /// The element of part `part` holding x at the initial (current = false) or current node

@@ -511,7 +511,8 @@ FeGauge<D> read_fe_gauge(const Params& g, const FeBody<D>* body) {
                                         fmt_x(p), std::sqrt(best), part, node_size[who]));
     }
     return FeGauge<D>(name, FeGauge<D>::Kind::Node, who,
-                      fmt::format("node {} of part {}, initially at [{}] m", who + 1, part, fmt_x(body->nodes.x0[who])));
+                      fmt::format("node {} of part {}, initially at [{}] m", who + 1, part, fmt_x(body->nodes.x0[who])),
+                      pi);
   }
 }
 

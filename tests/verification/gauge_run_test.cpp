@@ -136,7 +136,9 @@ node_near = [0.025, 1.0]
               s["gauges"]["point_material"]["peak_stress_yy"]["value"].get<double>(), 0.01 * sigma);
   EXPECT_EQ(s["gauges"]["point_fixed"]["kind"], "fe_point_fixed");
   EXPECT_EQ(s["gauges"]["point_material"]["kind"], "fe_point_material");
-  EXPECT_FALSE(s["gauges"]["node"].contains("peak_stress_yy"));  // a node carries no stress
+  // A node gauge's stress is the mean of its elements (the two rows either side of y = 1.0).
+  EXPECT_NEAR(s["gauges"]["node"]["peak_stress_yy"]["value"].get<double>(),
+              s["gauges"]["point_material"]["peak_stress_yy"]["value"].get<double>(), 0.03 * sigma);
 }
 
 TEST(Gauges, AGaugeOutsideTheModelIsAnErrorAtCheck) {
