@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "io/rigid_history.hpp"
+#include "io/overrides.hpp"
 #include "io/run_output.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
@@ -29,7 +30,10 @@ template <int D>
 int run_dim(const Params& root, const RunArgs& args) {
   Model<D> model = build_model<D>(root);  // all input errors surface here, before any output
   auto& sim = *model.sim;
-  const uint64_t hash = file_hash(args.scenario);
+  // The scenario as run: its file and its --set overrides (a restart with other overrides is
+  // another scenario).
+  uint64_t hash = file_hash(args.scenario);
+  for (const auto& s : args.sets) hash = fnv1a64(fmt::format("{:016x}|{}", hash, s));
   const bool resuming = !args.restart.empty();
   LoopState loop = initial_loop(sim.run);
   // A restart reads and checks the whole checkpoint and loads the model's state before the
@@ -53,6 +57,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   listing.line(fmt::format("bastion {} run {}", BASTION_VERSION, args.scenario));
   if (resuming)
     listing.line(fmt::format("restart from {} at t = {:.6e} s, cycle {}", args.restart, sim.time, sim.cycle));
+  for (const auto& s : args.sets) listing.line(fmt::format("override --set {}", s));
   size_t fe_elements = 0;
   for (const auto& p : model.fe_parts) fe_elements += p.elements;
   listing.line(fmt::format("dimension {}{}, {} particles, {} FE elements, {} thread(s)", D,
@@ -87,6 +92,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   // writes the failed state first; a checkpoint writer would hook in here too.
   sim.on_stop = [&](const NumericalError&) { out.write_last(); };
   sim.on_note = [&](const std::string& note) { listing.file_only(note); };
+  out.set_overrides(args.sets);
   try {
     if (!resuming) {
       sim.initialize();
@@ -192,12 +198,13 @@ int run_dim(const Params& root, const RunArgs& args) {
 }
 
 template <int D>
-int check_dim(const Params& root, const std::string& path) {
+int check_dim(const Params& root, const std::string& path, const std::vector<std::string>& sets) {
   Model<D> model = build_model<D>(root);
   auto& sim = *model.sim;
   sim.initialize();
   fmt::print("scenario {}: dimension {}{}\n", path, D, sim.axisymmetric ? " (axisymmetric)" : "");
   for (const auto& l : model.start_notes) fmt::print("{}\n", l);
+  for (const auto& s : sets) fmt::print("  override --set {}\n", s);
   const char* mass_unit = D == 3 || sim.axisymmetric ? "kg" : (D == 2 ? "kg/m" : "kg/m2");
   double mass = 0.0;
   size_t n = 0;
@@ -229,11 +236,12 @@ int check_dim(const Params& root, const std::string& path) {
 }
 
 template <int D>
-int estimate_dim(const Params& root, const std::string& path) {
+int estimate_dim(const Params& root, const std::string& path, const std::vector<std::string>& sets) {
   Model<D> model = build_model<D>(root);
   model.sim->initialize();
   const auto lines = scenario_estimates<D>(root, model);
   fmt::print("engineering estimates for {} (analysis/engineering_formulas.hpp)\n", path);
+  for (const auto& s : sets) fmt::print("  override --set {}\n", s);
   if (lines.empty()) fmt::print("  none: no [[charges]] and no ogive [[rigid_bodies]] in contact with an SPH target\n");
   for (const auto& l : lines) {
     if (std::isnan(l.value)) fmt::print("  {}: {}: {}\n", l.subject, l.formula, l.note);
@@ -241,6 +249,14 @@ int estimate_dim(const Params& root, const std::string& path) {
   }
   return 0;
 }
+
+template <int D> struct BuildF {
+  static int go(const Params& r) {
+    Model<D> model = build_model<D>(r);
+    model.sim->initialize();
+    return 0;
+  }
+};
 
 template <template <int> class F>
 int dispatch(const Params& root, int dim, auto&&... args) {
@@ -251,8 +267,12 @@ int dispatch(const Params& root, int dim, auto&&... args) {
   }
 }
 template <int D> struct RunF { static int go(const Params& r, const RunArgs& a) { return run_dim<D>(r, a); } };
-template <int D> struct EstimateF { static int go(const Params& r, const std::string& p) { return estimate_dim<D>(r, p); } };
-template <int D> struct CheckF { static int go(const Params& r, const std::string& p) { return check_dim<D>(r, p); } };
+template <int D> struct EstimateF {
+  static int go(const Params& r, const std::string& p, const std::vector<std::string>& s) { return estimate_dim<D>(r, p, s); }
+};
+template <int D> struct CheckF {
+  static int go(const Params& r, const std::string& p, const std::vector<std::string>& s) { return check_dim<D>(r, p, s); }
+};
 
 }  // namespace
 
@@ -261,9 +281,10 @@ namespace {
 /// exit code: 2 bad input (nothing written), 3 numerical failure, 4 output could not be
 /// written (disk full), 1 anything else.
 template <class F>
-int guarded(const std::string& scenario, const char* numerical_prefix, F&& body) {
+int guarded(const std::string& scenario, const std::vector<std::string>& sets, const char* numerical_prefix, F&& body) {
   try {
-    const Params root = read_toml_params(scenario);
+    Params root = read_toml_params(scenario);
+    apply_overrides(root, sets);  // --set KEY=VALUE; unknown keys fail in build_model's finish()
     return body(root, read_header(root).dimension);
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
@@ -288,18 +309,24 @@ int run_scenario(const RunArgs& args_in) {
   RunArgs args = args_in;
   if (args.threads > 0) omp_set_num_threads(args.threads);
   if (args.out_dir.empty()) args.out_dir = "results/" + std::filesystem::path(args.scenario).stem().string();
-  return guarded(args.scenario, "ERROR TERMINATION: ",
+  return guarded(args.scenario, args.sets, "ERROR TERMINATION: ",
                  [&](const Params& root, int dim) { return dispatch<RunF>(root, dim, args); });
 }
 
-int check_scenario(const std::string& scenario) {
-  return guarded(scenario, "error: initial state is not valid: ",
-                 [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario); });
+void validate_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+  Params root = read_toml_params(scenario);
+  apply_overrides(root, sets);
+  dispatch<BuildF>(root, read_header(root).dimension);
 }
 
-int estimate_scenario(const std::string& scenario) {
-  return guarded(scenario, "error: initial state is not valid: ",
-                 [&](const Params& root, int dim) { return dispatch<EstimateF>(root, dim, scenario); });
+int check_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+  return guarded(scenario, sets, "error: initial state is not valid: ",
+                 [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario, sets); });
+}
+
+int estimate_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+  return guarded(scenario, sets, "error: initial state is not valid: ",
+                 [&](const Params& root, int dim) { return dispatch<EstimateF>(root, dim, scenario, sets); });
 }
 
 }  // namespace bastion

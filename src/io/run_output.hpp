@@ -12,7 +12,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "analysis/estimates.hpp"
+#include "analysis/gauge_measures.hpp"
 #include "io/csv_writer.hpp"
 #include "io/pvd.hpp"
 #include "io/rigid_history.hpp"
@@ -56,6 +59,8 @@ class RunOutput {
   void set_estimates(std::vector<EstimateLine> lines) { estimates_ = std::move(lines); }
   /// At a stop: a history row and the fields of the failed state (see Simulation::on_stop).
   void write_last();
+  /// The run's --set KEY=VALUE overrides, recorded in summary.json ("overrides").
+  void set_overrides(std::vector<std::string> sets) { overrides_ = std::move(sets); }
   /// summary.json; status "normal" or the error text.
   void write_summary(bool normal, const std::string& message, double wall_s);
   const std::string& dir() const { return dir_; }
@@ -76,7 +81,12 @@ class RunOutput {
   std::unique_ptr<io::CsvWriter> matsum_;  // per FE part energies and momentum (fem/fe_output.hpp)
   std::vector<std::vector<double>> gauge_peak_;  // largest |value| per gauge and quantity
   std::vector<std::vector<double>> gauge_peak_time_;
+  std::vector<GaugeMeasures> gauge_measures_;     // SPH gauges, then FE gauges (analysis/gauge_measures.hpp)
+  std::vector<Vec<D>> x0_by_id_;                  // initial particle positions (displacement output)
+  /// Per-gauge measurements as JSON objects and listing lines (write_summary).
+  void gauge_measurements(nlohmann::json& gauges) const;
   std::vector<EstimateLine> estimates_;
+  std::vector<std::string> overrides_;
   int frames_ = 0;
   bool resume_ = false;
   std::vector<std::string> gauge_path_, fe_gauge_path_;  // resume: where the csv files are
