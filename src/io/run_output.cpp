@@ -30,6 +30,45 @@ void Listing::file_only(const std::string& text) {
   std::fflush(f_);
 }
 
+namespace {
+
+/// summary.json's "crater" object and the listing's crater lines (analysis/crater.hpp).
+nlohmann::json crater_report(const CraterResult& c, Listing& listing) {
+  auto dims = [](const CraterDims& d) {
+    return nlohmann::json{{"diameter_m", d.diameter}, {"depth_m", d.depth}, {"volume", d.volume}};
+  };
+  nlohmann::json j{{"apparent", dims(c.apparent)},
+                   {"true", dims(c.true_crater)},
+                   {"lip_height_m", c.lip_height},
+                   {"displaced_volume", c.displaced_volume},
+                   {"airborne_volume", c.airborne_volume},
+                   {"airborne_particles", c.airborne},
+                   {"cavity",
+                    {{"found", c.cavity_found},
+                     {"vented", c.vented},
+                     {"width_m", c.cavity_width},
+                     {"height_m", c.cavity_height},
+                     {"volume", c.cavity_volume},
+                     {"equivalent_diameter_m", c.cavity_equivalent_diameter}}},
+                   {"profile", {{"r_m", c.r}, {"top_true_m", c.top_true}, {"top_apparent_m", c.top_apparent}}}};
+  listing.line(fmt::format("crater (at the original ground level; volumes m3 axisymmetric, m2 planar):"));
+  listing.line(fmt::format("  apparent: diameter {:.3f} m, depth {:.3f} m, volume {:.4g}, lip {:.3f} m", c.apparent.diameter,
+                           c.apparent.depth, c.apparent.volume, c.lip_height));
+  listing.line(fmt::format("  true:     diameter {:.3f} m, depth {:.3f} m, volume {:.4g}; displaced soil {:.4g}, "
+                           "{:.4g} of it airborne ({} particles, landed ballistically)",
+                           c.true_crater.diameter, c.true_crater.depth, c.true_crater.volume, c.displaced_volume,
+                           c.airborne_volume, c.airborne));
+  if (c.cavity_found)
+    listing.line(fmt::format("  cavity{}: width {:.3f} m, height {:.3f} m, volume {:.4g}, equivalent diameter {:.3f} m",
+                             c.vented ? " (vented: open to the surface)" : " (closed: camouflet)", c.cavity_width,
+                             c.cavity_height, c.cavity_volume, c.cavity_equivalent_diameter));
+  else
+    listing.line("  cavity: none (soil at the charge centre)");
+  return j;
+}
+
+}  // namespace
+
 template <int D>
 RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listing)
     : dir_(dir), model_(model), listing_(listing), pvd_(dir + "/result.pvd") {
@@ -247,6 +286,9 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
     elements += p.elements;
   }
   j["fe_parts"] = fe_parts;
+  if constexpr (D == 2) {
+    if (model_.crater && sim.sph) j["crater"] = crater_report(model_.crater->measure(sim.sph->p), listing_);
+  }
   j["elements"] = elements;
   if (wall_s > 0.0 && elements > 0) j["element_steps_per_second"] = static_cast<double>(elements) * sim.cycle / wall_s;
   const std::string tmp = dir_ + "/summary.json.tmp";

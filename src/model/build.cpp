@@ -297,6 +297,21 @@ Model<D> build_model(const Params& scenario) {
     model.gauges.emplace_back(g.string("name"), read_vec<D>(g, "position"));
   }
 
+  // [crater]: measurements at the end of the run (analysis/crater_monitor.hpp).
+  if (root.has("crater")) {
+    if constexpr (D == 2) {
+      if (!sim.sph) root.table("crater").fail("soil", "no SPH [[bodies]]: the crater is measured on soil particles");
+      std::vector<double> spacings;
+      for (size_t k = 0; k < body_tables.size(); ++k) spacings.push_back(pending[k].dx);
+      std::vector<std::string> names;
+      std::vector<Vec<2>> centers;
+      for (const auto& ch : charges) names.push_back(ch.name), centers.push_back(ch.center);
+      model.crater = read_crater(root, body_names, spacings, names, centers, hdr.axisymmetric, sim.sph->p);
+    } else {
+      root.table("crater").fail("soil", fmt::format("found [crater] with dimension = {}, expected dimension = 2", D));
+    }
+  }
+
   root.finish();
   return model;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/crater_monitor.hpp"
 #include "core/params.hpp"
 #include "model/build_fe.hpp"
 #include "solver/gauges.hpp"
@@ -37,6 +38,7 @@ struct Model {
   FeBody<D>* fe = nullptr;              // the FE body (owned by sim->other_bodies), null without [[parts]]
   std::vector<FePartSummary> fe_parts;  // one per [[parts]] table
   std::vector<FeGauge<D>> fe_gauges;    // [[gauges]] with a `part`
+  std::shared_ptr<CraterMonitor> crater;  // [crater] (2D only), null without one
 };
 
 /// Build everything and run root.finish() (unknown keys). Nothing is written to disk.

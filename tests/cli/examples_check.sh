@@ -5,12 +5,12 @@
 set -u
 bin=$1; src=$2
 fail=0; n=0
-for f in "$src"/examples/*.toml; do
+for f in "$src"/examples/*.toml "$src"/examples/*/*.toml; do
   n=$((n+1))
   if out=$("$bin" check "$f" 2>&1) && est=$("$bin" estimate "$f" 2>&1); then
-    echo "ok   $(basename "$f"): $(echo "$out" | grep 'initial stable time step' | head -1)"
+    echo "ok   ${f#"$src"/examples/}: $(echo "$out" | grep 'initial stable time step' | head -1)"
   else
-    echo "FAIL $(basename "$f"): $out ${est:-}"; fail=$((fail+1))
+    echo "FAIL ${f#"$src"/examples/}: $out ${est:-}"; fail=$((fail+1))
   fi
 done
 # The buried charge: TM 5-855-1 at its FE gauge 1.0 m away, n = 3 (analysis_formulas_test).

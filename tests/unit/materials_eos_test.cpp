@@ -221,3 +221,22 @@ TEST(MaterialsEos, CompactionReferenceAndSoundSpeedOfTheSandPreset) {
   // TM 5-855-1 seismic-velocity range for dry sands (183-488 m/s).
   EXPECT_NEAR(st.c, 265.2 * std::sqrt(1 + 4.0 / 3.0 * 0.6885246), 0.5);
 }
+
+TEST(MaterialsEos, LoosenedSandKeepsItsWaveSpeed) {
+  // A sand particle thrown out of a crater expands to a tiny density; its shear modulus falls
+  // with the density (drucker_prager.hpp), so the wave speed stays at its reference scale
+  // instead of growing as sqrt(G0 / rho): a lone ejecta particle must not set the time step.
+  Params p("materials.sand", SourceLoc{"test"});
+  p.set("preset", std::string("SAND"), {});
+  const auto mat = build_material("sand", p);
+  PointState ref;
+  ref.rho = mat->reference_density();
+  mat->init(ref);
+  for (double rho : {1600.0, 100.0, 1e-3}) {
+    PointState st;
+    st.rho = rho;
+    mat->init(st);
+    EXPECT_LE(st.c, ref.c * (1 + 1e-12)) << rho;
+    EXPECT_GT(st.c, 0.5 * ref.c) << rho;
+  }
+}

@@ -74,7 +74,13 @@ class DruckerPragerStrength final : public Strength {
       const double nu = d_.poisson_ratio;
       return 3.0 * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu)) * st.rho * (c2 > 0.0 ? c2 : 0.0);
     }
-    return d_.shear_table.size() > 0 ? d_.shear_table(st.rho) : d_.shear_modulus;
+    if (d_.shear_table.size() == 0) return d_.shear_modulus;
+    // Below the table (soil loosened past its reference density: ejecta, a broken-up mound)
+    // G falls with the density, so a lone, nearly massless particle keeps the table's shear
+    // wave speed sqrt(G0 / rho0) instead of sqrt(G0 / rho), which set the time step of a
+    // whole crater run (a soil particle at 0.0014 kg/m3 had c = 2.7e5 m/s).
+    const double rho0 = d_.shear_table.x.front();
+    return st.rho < rho0 ? d_.shear_table.y.front() * st.rho / rho0 : d_.shear_table(st.rho);
   }
   void bind(const Eos& eos) override { eos_ = &eos; }
 
