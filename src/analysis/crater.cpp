@@ -62,7 +62,8 @@ CraterResult measure_crater(const std::vector<CraterSample>& soil, const CraterO
   for (size_t k = 0; k < soil.size(); ++k) {
     const auto& s = soil[k];
     const double speed = std::sqrt(s.v[0] * s.v[0] + s.v[1] * s.v[1]);
-    const bool fly = speed > opt.airborne_speed;
+    const double ax = s.a[0], ay = s.a[1] + opt.gravity;  // a - g, gravity along -y
+    const bool fly = speed > opt.airborne_speed && std::hypot(ax, ay) < opt.free_fall * opt.gravity;
     if (s.x0[1] < opt.ground && (fly || s.x[1] > opt.ground)) res.displaced_volume += s.volume0;
     if (fly) {
       flying[k] = 1;
@@ -175,6 +176,10 @@ CraterResult measure_crater(const std::vector<CraterSample>& soil, const CraterO
       seen[n] = 1;
       queue.push_back(n);
     }
+  }
+  if (res.vented) {  // open to the surface: a crater, measured above
+    res.cavity_volume = 0.0;
+    return res;
   }
   // The free cells end about (reach - c/2) from the particle centres, the soil's faces lie
   // spacing/2 from them: widen each wall by the difference.

@@ -5,8 +5,10 @@
 //
 // Definitions (Cooper 1996, "Explosives Engineering", ch. 30; Kinney & Graham 1985, ch. 14):
 //  * true crater: the hole bounded by the soil that stayed in the ground. A particle is
-//    airborne when it moves faster than `airborne_speed` (the soil left in the ground has come
-//    to rest by the time the run stops; ejecta keep their launch speed); the ground profile
+//    airborne when it is in free fall (its acceleration within `free_fall` g of gravity: no
+//    soil pushes on it) and moves faster than `airborne_speed`; soil still flowing in the
+//    ground is not in free fall, and if some is taken for ejecta all the same it lands back in
+//    its own bin, so the apparent crater keeps its volume. The ground profile
 //    top(r) is, in each radial bin of width `bin`, the highest top (centre + spacing/2) of the
 //    grounded soil particles there. Its diameter is where top(r) climbs back to the original
 //    ground level (interpolated between bin centres), its depth the deepest point below that
@@ -22,7 +24,7 @@
 //    of cells of size `bin`, a cell is soil when a soil particle centre lies within `spacing`
 //    of its centre; the cavity is the connected set of free cells reached from the charge
 //    centre. If that set reaches the ground surface (the top of the grid), the cavity has vented
-//    (a crater, not a camouflet). Its width (largest horizontal extent; axisymmetric twice the
+//    (a crater, not a camouflet) and its size is not measured (zero). Its width (largest horizontal extent; axisymmetric twice the
 //    largest r) and height are corrected by (spacing - spacing/2) per wall for the occupancy
 //    radius, so a hole in a lattice measures at its particles' outer faces. Equivalent
 //    diameter: of the sphere (axisymmetric) or circle (planar) of the cavity's volume.
@@ -36,6 +38,7 @@ struct CraterSample {
   Vec<2> x0;            // initial position, m
   Vec<2> x;             // current position, m
   Vec<2> v;             // current velocity, m/s
+  Vec<2> a;             // current acceleration, m/s2 (gravity included)
   double volume0 = 0.0; // volume at the initial density: ring volume m^3 (axisymmetric), m^2 (planar)
 };
 
@@ -44,7 +47,8 @@ struct CraterOptions {
   double ground = 0.0;          // original ground level y, m
   double spacing = 0.0;         // initial particle spacing of the soil, m (> 0)
   double bin = 0.0;             // radial bin / grid cell, m (0: the spacing)
-  double airborne_speed = 2.0;  // m/s; faster soil counts as in flight
+  double airborne_speed = 2.0;  // m/s; slower soil is never in flight
+  double free_fall = 0.5;       // |a - g| below this many g: nothing pushes on the particle
   double gravity = 9.81;        // m/s2, downward (-y)
   Vec<2> charge_center{};       // m; where the cavity search starts
   bool cavity = true;           // also look for a closed cavity around the charge

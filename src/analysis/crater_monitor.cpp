@@ -23,7 +23,7 @@ CraterResult CraterMonitor::measure(const Particles<2>& p) const {
   soil.reserve(p.n_real);
   for (size_t i = 0; i < p.n_real; ++i) {
     if (p.body[i] != body_ || p.id[i] >= x0_.size()) continue;
-    soil.push_back({x0_[p.id[i]], p.x[i], p.v[i], volume0_[p.id[i]]});
+    soil.push_back({x0_[p.id[i]], p.x[i], p.v[i], p.a[i], volume0_[p.id[i]]});
   }
   return measure_crater(soil, opt_);
 }
@@ -49,6 +49,7 @@ std::shared_ptr<CraterMonitor> read_crater(const Params& root, const std::vector
   opt.ground = t.number("ground");
   opt.bin = t.positive("bin", opt.spacing);
   opt.airborne_speed = t.positive("airborne_speed", opt.airborne_speed);
+  opt.free_fall = t.positive("free_fall", opt.free_fall);
   if (charge_names.empty()) t.fail("charge", "no [[charges]] in the scenario: the cavity search starts at a charge");
   size_t c = 0;
   if (t.has("charge")) {

@@ -7,7 +7,8 @@
 //   soil = "soil"            the [[bodies]] name of the soil
 //   ground = 0.0             original ground level y, m
 //   charge = "charge"        the [[charges]] whose centre starts the cavity search [the first]
-//   airborne_speed = 2.0     m/s: faster soil is in flight [2]
+//   airborne_speed = 2.0     m/s: slower soil is never in flight [2]
+//   free_fall = 0.5          in flight: acceleration within this many g of gravity [0.5]
 //   bin = 0.05               radial bin, m [the soil's spacing]
 // The fall-back uses the scenario's [gravity].
 #include <cstdint>

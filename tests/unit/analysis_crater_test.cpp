@@ -26,7 +26,7 @@ std::vector<CraterSample> half_space(double width, double depth, bool axisymmetr
     for (double y = -0.5 * kS; y > -depth; y -= kS) {
       if (removed(x, y)) continue;
       const double vol = axisymmetric ? 2.0 * std::numbers::pi * x * kS * kS : kS * kS;
-      s.push_back({Vec<2>{x, y}, Vec<2>{x, y}, Vec<2>{}, vol});
+      s.push_back({Vec<2>{x, y}, Vec<2>{x, y}, Vec<2>{}, Vec<2>{}, vol});  // at rest: a = 0
     }
   return s;
 }
@@ -59,6 +59,7 @@ TEST(Crater, ParaboloidBowlAxisymmetric) {
   // The open bowl is no closed cavity: its free region reaches the top of the grid.
   EXPECT_TRUE(c.cavity_found);
   EXPECT_TRUE(c.vented);
+  EXPECT_EQ(c.cavity_width, 0.0);  // a vented cavity is a crater, measured as one
 }
 
 TEST(Crater, FlatGroundHasNoCrater) {
@@ -91,7 +92,9 @@ TEST(Crater, EjectaLandOnTheirParabola) {
   o.gravity = 10.0;
   auto soil = half_space(4.0, 0.5, true, 0.0, [](double, double) { return false; });
   const double vol = 0.01;
-  soil.push_back({Vec<2>{0.3, -0.1}, Vec<2>{0.3, 0.2}, Vec<2>{4.0, 3.0}, vol});
+  soil.push_back({Vec<2>{0.3, -0.1}, Vec<2>{0.3, 0.2}, Vec<2>{4.0, 3.0}, Vec<2>{0.0, -10.0}, vol});
+  // As fast, but pushed by the soil (still flowing in the ground): not in flight.
+  soil.push_back({Vec<2>{1.0, -0.2}, Vec<2>{1.0, -0.2}, Vec<2>{3.0, 0.0}, Vec<2>{-50.0, 0.0}, vol});
   const CraterResult c = measure_crater(soil, o);
   EXPECT_EQ(c.airborne, 1u);
   EXPECT_DOUBLE_EQ(c.airborne_volume, vol);
@@ -117,7 +120,7 @@ TEST(Crater, FallbackFillsTheTrueCrater) {
   double thrown = 0.0;
   for (double r = 0.5 * kS; r < 0.3; r += kS) {  // a column falling at 5 m/s onto the floor
     const double vol = 2.0 * std::numbers::pi * r * kS * kS;
-    soil.push_back({Vec<2>{r, -0.1}, Vec<2>{r, 1.0}, Vec<2>{0.0, -5.0}, vol});
+    soil.push_back({Vec<2>{r, -0.1}, Vec<2>{r, 1.0}, Vec<2>{0.0, -5.0}, Vec<2>{0.0, -9.81}, vol});
     thrown += vol;
   }
   const CraterResult c = measure_crater(soil, options(true));
