@@ -343,6 +343,21 @@ Model<D> build_model(const Params& scenario) {
   // [run] start_from: the shared bodies take another run's state (model/start_from.hpp).
   if (!sim.run.start_from.empty())
     model.start_notes = apply_start_from<D>(model, sim.run.start_from, sim.run.start_from_where);
+  // [crater]: measurements at the end of the run (analysis/crater_monitor.hpp).
+  if (root.has("crater")) {
+    if constexpr (D == 2) {
+      if (!sim.sph) root.table("crater").fail("soil", "no SPH [[bodies]]: the crater is measured on soil particles");
+      std::vector<double> spacings;
+      for (size_t k = 0; k < body_tables.size(); ++k) spacings.push_back(pending[k].dx);
+      std::vector<std::string> names;
+      std::vector<Vec<2>> centers;
+      for (const auto& ch : charges) names.push_back(ch.name), centers.push_back(ch.center);
+      model.crater = read_crater(root, body_names, spacings, names, centers, hdr.axisymmetric, sim.sph->p);
+    } else {
+      root.table("crater").fail("soil", fmt::format("found [crater] with dimension = {}, expected dimension = 2", D));
+    }
+  }
+
   root.finish();
   return model;
 }
