@@ -78,6 +78,17 @@ class Lexer {
     if (where) *where = t;
     return v;
   }
+  /// A record count: not negative, and no more records than the rest of the file can hold (each
+  /// takes at least two characters), so a corrupt count is an error, not a huge allocation.
+  long count(const std::string& section, const std::string& what) {
+    Tok t;
+    const long v = integer(section, what, &t);
+    const size_t left = s_.size() - pos_;
+    if (v < 0 || static_cast<unsigned long>(v) > left / 2 + 1)
+      fail(t, fmt::format("in {}: {} is {}, {} (a corrupt count)", section, what, v,
+                          v < 0 ? "negative" : "more than the rest of the file can hold"));
+    return v;
+  }
   double real(const std::string& section, const std::string& what) {
     Tok t = data(section, what);
     double v = 0;
@@ -193,7 +204,7 @@ Mesh<D> parse(const std::string& text, const std::string& name) {
       lx.expect_end(sec);
       have_format = true;
     } else if (sec == "$PhysicalNames") {
-      const long n = lx.integer(sec, "the number of physical names");
+      const long n = lx.count(sec, "the number of physical names");
       for (long i = 0; i < n; ++i) {
         const int dim = static_cast<int>(lx.integer(sec, "the dimension of a physical name"));
         const int tag = static_cast<int>(lx.integer(sec, "a physical tag"));
@@ -206,23 +217,23 @@ Mesh<D> parse(const std::string& text, const std::string& name) {
       lx.expect_end(sec);
     } else if (sec == "$Entities") {
       long counts[4];
-      for (int d = 0; d < 4; ++d) counts[d] = lx.integer(sec, "the number of entities of each dimension");
+      for (int d = 0; d < 4; ++d) counts[d] = lx.count(sec, "the number of entities of each dimension");
       for (int d = 0; d < 4; ++d)
         for (long i = 0; i < counts[d]; ++i) {
           const int tag = static_cast<int>(lx.integer(sec, "an entity tag"));
           for (int k = 0; k < (d == 0 ? 3 : 6); ++k) lx.real(sec, d == 0 ? "point coordinates" : "a bounding box");
-          const long np = lx.integer(sec, "the number of physical tags");
+          const long np = lx.count(sec, "the number of physical tags");
           auto& ph = entity_phys[{d, tag}];
           for (long k = 0; k < np; ++k) ph.push_back(static_cast<int>(std::abs(lx.integer(sec, "a physical tag"))));
           if (d > 0) {
-            const long nb = lx.integer(sec, "the number of bounding entities");
+            const long nb = lx.count(sec, "the number of bounding entities");
             for (long k = 0; k < nb; ++k) lx.integer(sec, "a bounding entity tag");
           }
         }
       lx.expect_end(sec);
     } else if (sec == "$Nodes") {
-      const long nblocks = lx.integer(sec, "the number of entity blocks");
-      const long nnodes = lx.integer(sec, "the number of nodes");
+      const long nblocks = lx.count(sec, "the number of entity blocks");
+      const long nnodes = lx.count(sec, "the number of nodes");
       lx.integer(sec, "the smallest node tag");
       lx.integer(sec, "the largest node tag");
       if (nnodes < 0 || nblocks < 0) lx.fail_line(t.line, "negative count in the $Nodes header");
@@ -232,7 +243,7 @@ Mesh<D> parse(const std::string& text, const std::string& name) {
         const int edim = static_cast<int>(lx.integer(sec, "an entity dimension"));
         lx.integer(sec, "an entity tag");
         const long param = lx.integer(sec, "the parametric flag");
-        const long n = lx.integer(sec, "the number of nodes in the block");
+        const long n = lx.count(sec, "the number of nodes in the block");
         std::vector<long> tags(n);
         std::vector<int> lines(n);
         for (long i = 0; i < n; ++i) {
@@ -257,8 +268,8 @@ Mesh<D> parse(const std::string& text, const std::string& name) {
       lx.expect_end(sec);
       have_nodes = true;
     } else if (sec == "$Elements") {
-      const long nblocks = lx.integer(sec, "the number of entity blocks");
-      const long nelem = lx.integer(sec, "the number of elements");
+      const long nblocks = lx.count(sec, "the number of entity blocks");
+      const long nelem = lx.count(sec, "the number of elements");
       lx.integer(sec, "the smallest element tag");
       lx.integer(sec, "the largest element tag");
       long seen = 0;
@@ -270,7 +281,7 @@ Mesh<D> parse(const std::string& text, const std::string& name) {
         rb.entity = static_cast<int>(lx.integer(sec, "an entity tag"));
         Tok tt;
         rb.type = static_cast<int>(lx.integer(sec, "an element type", &tt));
-        const long n = lx.integer(sec, "the number of elements in the block");
+        const long n = lx.count(sec, "the number of elements in the block");
         const auto& types = gmsh_types();
         auto it = types.find(rb.type);
         if (it == types.end())

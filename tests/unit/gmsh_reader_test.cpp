@@ -143,3 +143,43 @@ TEST(GmshReader, ClockwiseSurfaceIsReorientedNotRejected) {
 
 }  // namespace
 }  // namespace bastion
+
+// Inputs the fuzzer (tests/fuzz/fuzz_gmsh.cpp) found: each must be an InputError naming the file
+// and a line, in 2D and 3D alike. gmsh_corrupt_count.msh: a $Nodes block of -3 nodes, which the
+// reader allocated for (std::vector(-3): std::length_error, not an InputError) before counts
+// were checked: not negative, and no more records than the rest of the file can hold.
+namespace bastion {
+TEST(GmshReader, FuzzerFindingsAreInputErrors) {
+  const std::string dir = std::string(BASTION_SOURCE_DIR) + "/tests/data/malformed/";
+  for (const char* f : {"gmsh_corrupt_count.msh"}) {
+    for (int dim : {2, 3}) {
+      try {
+        if (dim == 2) read_gmsh<2>(dir + f);
+        else read_gmsh<3>(dir + f);
+        ADD_FAILURE() << f << " read without error";
+      } catch (const InputError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find(std::string(f) + ":"), std::string::npos) << msg;
+        if (std::string(f) == "gmsh_corrupt_count.msh")
+          EXPECT_NE(msg.find("gmsh_corrupt_count.msh:35:21: in $Nodes: the number of nodes in the block is -3, negative"),
+                    std::string::npos) << msg;
+      }
+    }
+  }
+  // A count larger than the file can hold is refused before anything is allocated for it.
+  try {
+    parse_gmsh<2>("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 72057594037927936 1 4\n$EndNodes\n", "big.msh");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the rest of the file can hold"), std::string::npos) << e.what();
+  }
+  // A negative count in a header too.
+  try {
+    parse_gmsh<2>("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 -4 1 4\n$EndNodes\n", "neg.msh");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("neg.msh:5:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is -4, negative"), std::string::npos) << e.what();
+  }
+}
+}  // namespace bastion
