@@ -36,8 +36,11 @@ struct RunControls {
   double dt_growth = 1.1;        // largest dt_new / dt_old
   long max_cycles = 0;           // 0 = no limit
   double energy_warning = 0.05;  // relative energy error that triggers a warning
-  double energy_limit = 0.05;    // relative energy error since the reference cycle that stops the run (0: off)
-  long energy_reference_cycle = 0;  // cycle whose energy is the reference of energy_limit
+  // Relative energy error since the reference cycle that stops the run (0: off). Off here, for
+  // Simulations built in code (tests of static or energy-free states, where the error is noise
+  // on a zero energy); a scenario's [run] defaults to 0.05 from cycle 10 (model/build.cpp).
+  double energy_limit = 0.0;
+  long energy_reference_cycle = 10;  // cycle whose energy is the reference of energy_limit
 };
 
 template <int D>
