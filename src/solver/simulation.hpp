@@ -40,8 +40,11 @@ struct RunControls {
   double checkpoint_interval = 0.0;  // s of simulated time between checkpoints (0: at the end only)
   std::string start_from;        // checkpoint of another scenario's run to take the bodies' state from
   SourceLoc start_from_where;    // the key, for errors
-  double energy_limit = 0.05;    // relative energy error since the reference cycle that stops the run (0: off)
-  long energy_reference_cycle = 0;  // cycle whose energy is the reference of energy_limit
+  // Relative energy error since the reference cycle that stops the run (0: off). Off here, for
+  // Simulations built in code (tests of static or energy-free states, where the error is noise
+  // on a zero energy); a scenario's [run] defaults to 0.05 from cycle 10 (model/build.cpp).
+  double energy_limit = 0.0;
+  long energy_reference_cycle = 10;  // cycle whose energy is the reference of energy_limit
 };
 
 template <int D>
