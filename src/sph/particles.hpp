@@ -26,6 +26,9 @@ struct Particles {
   std::vector<Mat3> L;               // velocity gradient, 1/s
   std::vector<Sym3> Binv;            // inverse kernel-gradient correction matrix (identity if off)
   std::vector<double> mu_max;        // largest viscous mu seen this step (time-step control), m/s
+  std::vector<double> de_visc;       // the artificial viscosity's heating, part of de (J/kg/s; diagnostics)
+  std::vector<double> visc_q;        // viscosity switch: alpha_i / alpha_max (1 without a switch)
+  std::vector<double> divv_prev;     // viscosity switch: div v of the previous step, 1/s
   std::vector<uint32_t> id;          // stable particle id (output, checksums)
   std::vector<uint16_t> material, body;
   std::vector<uint32_t> ghost_source;  // for ghosts: index of the real particle mirrored
@@ -38,7 +41,7 @@ struct Particles {
 
   void resize(size_t n) {
     x.resize(n); v.resize(n); a.resize(n); vp.resize(n); m.resize(n); h.resize(n); h0.resize(n); eta0.resize(n); eta_w.resize(n); h_next.resize(n);
-    drho.resize(n); de.resize(n); L.resize(n); Binv.resize(n, Sym3::identity()); mu_max.resize(n); id.resize(n); material.resize(n);
+    drho.resize(n); de.resize(n); L.resize(n); Binv.resize(n, Sym3::identity()); mu_max.resize(n); de_visc.resize(n); visc_q.resize(n, 1.0); divv_prev.resize(n); id.resize(n); material.resize(n);
     body.resize(n); ghost_source.resize(n); ghost_flip.resize(n); ghost_noslip.resize(n); pt.resize(n);
   }
 
@@ -50,7 +53,7 @@ struct Particles {
       for (size_t k = 0; k < perm.size(); ++k) vec[k] = old[perm[k]];
     };
     apply(x); apply(v); apply(a); apply(vp); apply(m); apply(h); apply(h0); apply(eta0); apply(eta_w); apply(h_next); apply(drho); apply(de);
-    apply(L); apply(Binv); apply(mu_max); apply(id); apply(material); apply(body);
+    apply(L); apply(Binv); apply(mu_max); apply(de_visc); apply(visc_q); apply(divv_prev); apply(id); apply(material); apply(body);
     pt.permute(perm);
   }
 };

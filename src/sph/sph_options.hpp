@@ -5,12 +5,22 @@
 
 namespace bastion {
 
+/// None: alpha_i = alpha everywhere. All: the switch on every particle. Solids (default): on the
+/// particles of materials with strength, off (alpha_i = alpha) for gases, products and fluids,
+/// whose shocks the constant coefficients are verified for (docs/theory.md).
+enum class ViscositySwitch { None, All, Solids };
+
 struct SphOptions {
   KernelType kernel = KernelType::CubicSpline;
   bool axisymmetric = false;  // D = 2 only: x = r, y = z; hoop terms on
   double cfl = 0.3;           // Courant factor on h / (c + ...)
   double alpha = 1.0;         // Monaghan viscosity, linear coefficient (1.0)
   double beta = 2.0;          // quadratic coefficient (2.0)
+  /// Viscosity switch (sph/viscosity_switch.hpp): per-particle alpha_i in [alpha_min, alpha],
+  /// the pair term uses (alpha, beta) * (alpha_i + alpha_j) / (2 alpha). Off: alpha_i = alpha.
+  ViscositySwitch viscosity_switch = ViscositySwitch::Solids;
+  double alpha_min = 0.0;     // floor of alpha_i with the switch (fraction of alpha: alpha_min / alpha)
+  double switch_decay = 0.1;  // l of the decay time tau = h / (l c)
   double art_stress = 0.3;    // Monaghan (2000) artificial stress epsilon, strength materials only
   double art_stress_n = 4.0;  // exponent n of f_ij = W(r)/W(dp)
   double h_factor = 1.3;      // h0 = h_factor * particle spacing

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "sph/viscosity_switch.hpp"
 
 namespace bastion {
 
@@ -39,6 +40,9 @@ SphSystem<D>::SphSystem(SphOptions opt, std::vector<std::shared_ptr<const Materi
   kernel_.type = opt_.kernel;
   for (const auto& m : materials_) strength_.push_back(m->has_strength() ? 1 : 0);
   for (auto s : strength_) any_art_stress_ |= (s && opt_.art_stress > 0.0);
+  for (auto s : strength_)
+    switch_on_.push_back(opt_.viscosity_switch == ViscositySwitch::All ||
+                         (opt_.viscosity_switch == ViscositySwitch::Solids && s));
 }
 
 template <int D>
@@ -389,6 +393,7 @@ void SphSystem<D>::rates(double dt) {
     else if constexpr (D == 3) ratio = std::cbrt(er);
     p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], opt_.h_max_ratio * p.h0[i]);
   }
+  update_viscosity_switch(opt_, n, dt, p.L, p.material, switch_on_, p.h, p.pt.c, active_, p.visc_q, p.divv_prev);
 }
 
 template <int D>
@@ -540,6 +545,7 @@ void SphSystem<D>::internal_forces(double time) {
     pkk.eta = p.eta_w[k];
     pkk.ieta = 1.0 / p.eta_w[k];
     pkk.m = planar_mass(k);
+    pkk.q = p.visc_q[k < n ? k : p.ghost_source[k]];
     Sym3 sg = p.pt.s[k];
     const bool er = p.pt.status[k] & kEroded;
     if (er) sg = Sym3{};
@@ -558,7 +564,7 @@ void SphSystem<D>::internal_forces(double time) {
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
     Vec<D> acc{};
-    double de = 0.0, mu_max = 0.0;
+    double de = 0.0, de_visc = 0.0, mu_max = 0.0;
     const Vec<D> xi = p.x[i], vi = p.vp[i];
     const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
     const MatD Ai = pk[i].A;
@@ -567,6 +573,7 @@ void SphSystem<D>::internal_forces(double time) {
       p.a[i] = Vec<D>{};
       p.de[i] = 0.0;
       p.mu_max[i] = 0.0;
+      p.de_visc[i] = 0.0;
       continue;
     }
     // Pairs with an eroded neighbour are skipped on both sides, so pair forces stay equal and
@@ -613,7 +620,8 @@ void SphSystem<D>::internal_forces(double time) {
         const double mu = hij * vr / (r2 + 0.01 * hij * hij);
         const double cij = 0.5 * (ci + q.c);
         const double etaij = 0.5 * (eti + q.eta);
-        visc = (-alpha * cij * mu + beta * mu * mu) / etaij;
+        const double qij = 0.5 * (pk[i].q + q.q);  // viscosity switch (1 without one)
+        visc = (-alpha * qij * cij * mu + beta * qij * mu * mu) / etaij;
         mu_max = std::max(mu_max, -mu);
       }
       // Momentum in the (sigma_i + sigma_j) / (rho_i rho_j) form (Monaghan 1992 Eq. 3.4 family)
@@ -662,7 +670,10 @@ void SphSystem<D>::internal_forces(double time) {
       else if constexpr (D == 3) { acc2 += V2{g[0], g[1]} * mf; acc_z += g[2] * mf; }
       else for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
       // Viscous heating (the dissipative part of the pair work).
-      if (visc != 0.0) de += 0.5 * mf * visc * vr;
+      if (visc != 0.0) {
+        de += 0.5 * mf * visc * vr;
+        de_visc += 0.5 * mf * visc * vr;
+      }
     }
     if constexpr (D == 2) { acc[0] = acc2[0]; acc[1] = acc2[1]; }
     if constexpr (D == 3) { acc[0] = acc2[0]; acc[1] = acc2[1]; acc[2] = acc_z; }
@@ -682,6 +693,7 @@ void SphSystem<D>::internal_forces(double time) {
     p.a[i] = acc;
     p.de[i] = de;
     p.mu_max[i] = mu_max;
+    p.de_visc[i] = de_visc;
   }
 }
 

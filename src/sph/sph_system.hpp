@@ -82,6 +82,7 @@ class SphSystem final : public Body<D> {
   std::vector<Sym3> art_stress_;  // R_i of Gray et al. 2001 (already divided by eta^2), per point
   std::vector<uint8_t> as_on_;     // per point: artificial stress non-zero
   std::vector<uint8_t> strength_;  // per material: has a strength model
+  std::vector<uint8_t> switch_on_; // per material: the viscosity switch acts (sph/viscosity_switch.hpp)
   std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
   bool any_art_stress_ = false;
   size_t rebuilds_since_sort_ = 0;
@@ -98,7 +99,7 @@ class SphSystem final : public Body<D> {
   bool pair_cache_ok_ = false;  // set by rates(), cleared by prepare() and finish_forces()
   // What the pair loops read of a neighbour, packed (random access is the cost of these loops).
   struct alignas(64) RatesPacked { Vec<D> x, v; double h, vol; };
-  struct alignas(64) ForcesPacked { Vec<D> x, v; double h, c, eta, ieta, m; std::array<double, D * D> A; };
+  struct alignas(64) ForcesPacked { Vec<D> x, v; double h, c, eta, ieta, m, q; std::array<double, D * D> A; };
   std::vector<RatesPacked> rpk_;
   std::vector<ForcesPacked> fpk_;
 };
