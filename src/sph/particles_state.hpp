@@ -15,6 +15,7 @@ void visit_particles(StateVisitor& v, Particles<D>& p) {
   v.array("Binv", p.Binv); v.array("mu_max", p.mu_max); v.array("id", p.id); v.array("material", p.material);
   v.array("body", p.body); v.array("ghost_source", p.ghost_source); v.array("ghost_flip", p.ghost_flip);
   v.array("ghost_noslip", p.ghost_noslip);
+  v.array("de_visc", p.de_visc); v.array("visc_q", p.visc_q); v.array("divv_prev", p.divv_prev);  // viscosity switch
   visit_point_arrays(v, "pt", p.pt);
 }
 
