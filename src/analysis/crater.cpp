@@ -41,6 +41,68 @@ CraterDims dims_of(const std::vector<double>& top, double b, double ground, bool
   return d;
 }
 
+/// Soil not connected to the bottom of the model through soil (cells within one spacing of a
+/// particle, not flying) is in the air: a clump or a jet above the crater, whatever its speed.
+/// The roof of a closed cavity is connected sideways and stays ground.
+void detach_from_ground(const std::vector<CraterSample>& soil, const CraterOptions& opt, std::vector<char>& flying) {
+  const double c = 0.5 * (opt.bin > 0.0 ? opt.bin : opt.spacing), reach = opt.spacing;
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+  for (size_t k = 0; k < soil.size(); ++k) {
+    if (flying[k]) continue;
+    x_lo = std::min(x_lo, soil[k].x[0]); x_hi = std::max(x_hi, soil[k].x[0]);
+    y_lo = std::min(y_lo, soil[k].x[1]); y_hi = std::max(y_hi, soil[k].x[1]);
+  }
+  if (x_lo > x_hi) return;
+  y_hi = std::min(y_hi, opt.ground + 0.5 * (opt.ground - y_lo));
+  x_lo -= 2 * c; x_hi += 2 * c; y_lo -= 2 * c; y_hi += 2 * c;
+  const long nx = static_cast<long>(std::ceil((x_hi - x_lo) / c)), ny = static_cast<long>(std::ceil((y_hi - y_lo) / c));
+  if (nx * ny > 50'000'000) throw std::invalid_argument("crater: ground grid too large");
+  std::vector<char> solid(nx * ny, 0), ground(nx * ny, 0);
+  auto cell_of = [&](const Vec<2>& x) -> long {
+    const long i = static_cast<long>(std::floor((x[0] - x_lo) / c)), j = static_cast<long>(std::floor((x[1] - y_lo) / c));
+    return (i < 0 || j < 0 || i >= nx || j >= ny) ? -1 : j * nx + i;
+  };
+  for (size_t k = 0; k < soil.size(); ++k) {
+    if (flying[k] || soil[k].x[1] > y_hi) continue;
+    const auto& x = soil[k].x;
+    const long i0 = std::max(0L, static_cast<long>(std::floor((x[0] - reach - x_lo) / c)));
+    const long i1 = std::min(nx - 1, static_cast<long>(std::floor((x[0] + reach - x_lo) / c)));
+    const long j0 = std::max(0L, static_cast<long>(std::floor((x[1] - reach - y_lo) / c)));
+    const long j1 = std::min(ny - 1, static_cast<long>(std::floor((x[1] + reach - y_lo) / c)));
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) {
+        const double dx = x_lo + (i + 0.5) * c - x[0], dy = y_lo + (j + 0.5) * c - x[1];
+        if (dx * dx + dy * dy <= reach * reach) solid[j * nx + i] = 1;
+      }
+  }
+  std::deque<long> queue;
+  for (long i = 0; i < nx; ++i)  // the lowest soil row: the model's bottom
+    for (long j = 0; j < ny; ++j)
+      if (solid[j * nx + i]) {
+        if (j <= 4) ground[j * nx + i] = 1, queue.push_back(j * nx + i);
+        break;
+      }
+  while (!queue.empty()) {
+    const long q = queue.front();
+    queue.pop_front();
+    const long i = q % nx, j = q / nx;
+    const long nbr[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+    for (const auto& d : nbr) {
+      const long a = i + d[0], bb = j + d[1];
+      if (a < 0 || bb < 0 || a >= nx || bb >= ny) continue;
+      const long n = bb * nx + a;
+      if (!solid[n] || ground[n]) continue;
+      ground[n] = 1;
+      queue.push_back(n);
+    }
+  }
+  for (size_t k = 0; k < soil.size(); ++k) {
+    if (flying[k]) continue;
+    const long q = cell_of(soil[k].x);
+    if (q < 0 || !ground[q]) flying[k] = 1;
+  }
+}
+
 }  // namespace
 
 CraterResult measure_crater(const std::vector<CraterSample>& soil, const CraterOptions& opt) {
@@ -63,10 +125,14 @@ CraterResult measure_crater(const std::vector<CraterSample>& soil, const CraterO
     const auto& s = soil[k];
     const double speed = std::sqrt(s.v[0] * s.v[0] + s.v[1] * s.v[1]);
     const double ax = s.a[0], ay = s.a[1] + opt.gravity;  // a - g, gravity along -y
-    const bool fly = speed > opt.airborne_speed && std::hypot(ax, ay) < opt.free_fall * opt.gravity;
+    flying[k] = speed > opt.airborne_speed && std::hypot(ax, ay) < opt.free_fall * opt.gravity;
+  }
+  detach_from_ground(soil, opt, flying);
+  for (size_t k = 0; k < soil.size(); ++k) {
+    const auto& s = soil[k];
+    const bool fly = flying[k];
     if (s.x0[1] < opt.ground && (fly || s.x[1] > opt.ground)) res.displaced_volume += s.volume0;
     if (fly) {
-      flying[k] = 1;
       ++res.airborne;
       res.airborne_volume += s.volume0;
       continue;

@@ -8,7 +8,10 @@
 //    airborne when it is in free fall (its acceleration within `free_fall` g of gravity: no
 //    soil pushes on it) and moves faster than `airborne_speed`; soil still flowing in the
 //    ground is not in free fall, and if some is taken for ejecta all the same it lands back in
-//    its own bin, so the apparent crater keeps its volume. The ground profile
+//    its own bin, so the apparent crater keeps its volume. Soil not connected through soil
+//    (cells within one spacing of a particle) to the bottom of the model is in the air too,
+//    whatever its speed: a jet or a clump above the crater; the roof of a closed cavity is
+//    connected sideways. The ground profile
 //    top(r) is, in each radial bin of width `bin`, the highest top (centre + spacing/2) of the
 //    grounded soil particles there. Its diameter is where top(r) climbs back to the original
 //    ground level (interpolated between bin centres), its depth the deepest point below that

@@ -177,3 +177,20 @@ TEST(Crater, BadInput) {
   auto soil = half_space(1.0, 1.0, true, 0.0, [](double, double) { return false; });
   EXPECT_THROW(measure_crater(soil, o), std::invalid_argument);
 }
+
+TEST(Crater, DetachedClumpIsInTheAirWhateverItsSpeed) {
+  // A bowl with a slow clump of soil 1 m above its floor at the axis (a jet's head at the top of
+  // its flight, pushed by its neighbours so not in free fall): it is no ground; it falls back
+  // into the bowl. The closed-cavity test above keeps its roof as ground.
+  const double R = 1.0, D = 0.5;
+  auto soil = half_space(3.0, 2.0, true, 0.0, [&](double r, double y) { return r < R && y > -D * (1 - r * r / (R * R)); });
+  const size_t ground = soil.size();
+  for (double r = 0.5 * kS; r < 0.3; r += kS)
+    for (double y = 0.5 + 0.5 * kS; y < 0.7; y += kS)
+      soil.push_back({Vec<2>{r, -0.2}, Vec<2>{r, y}, Vec<2>{0.0, 0.5}, Vec<2>{0.0, -30.0}, 2 * std::numbers::pi * r * kS * kS});
+  const CraterResult c = measure_crater(soil, options(true));
+  EXPECT_EQ(c.airborne, soil.size() - ground);
+  EXPECT_NEAR(c.true_crater.depth, D, kS);
+  EXPECT_NEAR(c.true_crater.diameter, 2 * R, 2 * kS);
+  EXPECT_NEAR(c.top_apparent[0] - c.top_true[0], 4 * kS, 1e-9);  // its four layers landed on the floor
+}
