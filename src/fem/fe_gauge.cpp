@@ -178,7 +178,7 @@ std::array<double, 6> FeGauge<D>::node_stress(const FeBody<D>& body) const {
 }
 
 template <int D>
-bool FeGauge<D>::relocate(const FeBody<D>& body) {
+bool FeGauge<D>::relocate(const FeBody<D>& body) const {
   const auto [g, xi] = locate_point<D>(body, part_, x_, true, index_);
   if (g == static_cast<size_t>(-1)) return false;
   index_ = g;
@@ -187,7 +187,7 @@ bool FeGauge<D>::relocate(const FeBody<D>& body) {
 }
 
 template <int D>
-std::vector<double> FeGauge<D>::sample(const FeBody<D>& body) {
+std::vector<double> FeGauge<D>::sample(const FeBody<D>& body) const {
   std::vector<double> v;
   const auto& n = body.nodes;
   if (kind_ == Kind::Node) {

@@ -62,24 +62,26 @@ class FeGauge {
   std::vector<std::string> columns() const;
   std::string units() const;
   /// The CSV row (columns()); a fixed Point gauge moves to the element holding it now.
-  std::vector<double> sample(const FeBody<D>& body);
+  std::vector<double> sample(const FeBody<D>& body) const;
   /// The same state as a measurement sample (analysis/gauge_measures.hpp).
   GaugeSample measure(const FeBody<D>& body, double time) const;
 
  private:
   /// Point gauges: find the element of part_ holding x_ now (current positions).
-  bool relocate(const FeBody<D>& body);
+  bool relocate(const FeBody<D>& body) const;
   /// Node gauges: the mean stress of the part's live quads / hexes at the node, Pa.
   std::array<double, 6> node_stress(const FeBody<D>& body) const;
   std::string name_;
   Kind kind_;
-  size_t index_;
+  // A fixed point gauge moves to the element holding its point when sampled (mutable: a
+  // sample reads the body, it only updates where the gauge looks next).
+  mutable size_t index_;
   std::string where_;
-  std::array<double, 3> xi_{};
+  mutable std::array<double, 3> xi_{};
   Vec<D> x_{};
   int part_ = -1;
   bool follow_ = true;
-  bool covered_ = true;
+  mutable bool covered_ = true;
   mutable std::vector<std::pair<size_t, size_t>> adjacent_;  // node gauges: (block, element) at the node
   mutable bool adjacent_done_ = false;
 };

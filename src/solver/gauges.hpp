@@ -43,6 +43,8 @@ class Gauge {
   /// All zero (and covered = false) when no particle's kernel reaches the gauge (or the
   /// followed particle eroded).
   std::vector<double> sample(const SphSystem<D>& sph, const std::vector<Vec<D>>& x0_by_id);
+  /// The same without initial positions: the displacement columns read zero.
+  std::vector<double> sample(const SphSystem<D>& sph) { return sample(sph, {}); }
   bool covered() const { return covered_; }
 
  private:
