@@ -93,6 +93,7 @@ RunOutput<D>::RunOutput(const std::string& dir, Model<D>& model, Listing& listin
     }
     if constexpr (D >= 2)
       for (const auto& g : model_.fe_gauges) fe_gauge_path_.push_back(dir_ + "/gauge_" + g.name() + ".csv");
+    gauge_measures_.resize(model_.gauges.size() + model_.fe_gauges.size());  // and x0_by_id_: visit_state
     return;
   }
   glstat_ = std::fopen((dir_ + "/glstat.csv").c_str(), "w");

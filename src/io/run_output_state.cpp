@@ -32,6 +32,13 @@ void RunOutput<D>::visit_state(StateVisitor& v) {
   v.text("pvd.files", files);
   v.arrays("gauge_peak", gauge_peak_);
   v.arrays("gauge_peak_time", gauge_peak_time_);
+  // The gauges' measurements so far and the particles' initial positions (displacements): the
+  // restarted model holds the checkpoint's positions, not the initial ones.
+  const size_t n_measures = gauge_measures_.size();
+  v.array("gauge_measures", gauge_measures_);
+  v.array("x0_by_id", x0_by_id_);
+  if (v.loading() && gauge_measures_.size() != n_measures)
+    throw InputError(SourceLoc{dir_}, "", "checkpoint refused: it holds the output of a model with other gauges");
   // File lengths and row counts, in a fixed order: glstat, matsum, SPH gauges, FE gauges.
   std::vector<long> bytes;
   std::vector<size_t> rows, columns;
