@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Output on a full disk and after a kill (io/run_output.hpp): every output file is written to
 # a temporary name and renamed, or appended and cut back to its last whole row, so
-#  1 a run whose disk fills (a 200 KiB tmpfs when we may mount one, and a 170 KiB file size
+#  1 a run whose disk fills (a 300 KiB tmpfs when we may mount one, and a 250 KiB file size
 #    limit, ulimit -f) stops with exit 4 and "ERROR TERMINATION: output: cannot write '...':
 #    <reason> (disk full ...", and everything it wrote before is readable: result.pvd parses
 #    and names only complete files, glstat.csv holds whole rows only, no .tmp is left;
@@ -38,8 +38,8 @@ sed -e 's/^end_time = .*/end_time = 1.0e-4/' -e 's/^output_interval = .*/output_
     -e 's/^history_interval = .*/history_interval = 1.0e-7/' \
   "$src/examples/elastic-bar.toml" > "$tmp/bar.toml"
 
-# 1 full disk: a 200 KiB tmpfs (fills at the second .vtp: the atomic rename path), when we may
-#   mount one; and always a 170 KiB file size limit (glstat.csv, 290 bytes a row, passes it
+# 1 full disk: a 300 KiB tmpfs (fills at the second .vtp: the atomic rename path), when we may
+#   mount one; and always a 250 KiB file size limit (a .vtp is 187 KiB; glstat.csv, 290 bytes a row, passes it
 #   mid-run: the appended-row path; SIGXFSZ ignored so the write fails with EFBIG instead).
 full_disk() {  # NAME: runs bar.toml into $tmp/NAME/out under the limit set up by the caller
   rc=$1; out=$2
@@ -52,15 +52,15 @@ full_disk() {  # NAME: runs bar.toml into $tmp/NAME/out under the limit set up b
   readable "$out" || fail=1
 }
 mkdir -p "$tmp/disk"
-if mount -t tmpfs -o size=200k tmpfs "$tmp/disk" 2>/dev/null; then
-  mounted=1; how="200 KiB tmpfs"
+if mount -t tmpfs -o size=300k tmpfs "$tmp/disk" 2>/dev/null; then
+  mounted=1; how="300 KiB tmpfs"
   "$bin" run "$tmp/bar.toml" --out "$tmp/disk/out" --quiet --threads 1 > "$tmp/stdout" 2> "$tmp/stderr"
   full_disk $? "$tmp/disk/out"
 else
-  echo "skip 200 KiB tmpfs: mount not permitted here"
+  echo "skip 300 KiB tmpfs: mount not permitted here"
 fi
-how="ulimit -f 170"
-( trap '' XFSZ; ulimit -f 170; exec "$bin" run "$tmp/bar.toml" --out "$tmp/limited" --quiet --threads 1 ) > "$tmp/stdout" 2> "$tmp/stderr"
+how="ulimit -f 250"
+( trap '' XFSZ; ulimit -f 250; exec "$bin" run "$tmp/bar.toml" --out "$tmp/limited" --quiet --threads 1 ) > "$tmp/stdout" 2> "$tmp/stderr"
 full_disk $? "$tmp/limited"
 
 # 2 killed
