@@ -9,7 +9,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # No -ffast-math: bit-identical results across thread counts and IEEE NaN checks need strict FP.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# By default the code is built for the machine it runs on (-march=native: AVX2/AVX-512 and FMA
+# where present); BASTION_PORTABLE=ON builds for any x86-64-v2 processor instead.
+# -ffp-contract=off: no fused multiply-add contraction, so a native build gives the same bits as
+# the portable one (only the vector width changes, never the rounding of an expression) and the
+# reference numbers in docs/validation.md hold on every machine. See docs/validation.md, Speed.
+option(BASTION_PORTABLE "Build for any x86-64-v2 processor instead of -march=native" OFF)
+if(BASTION_PORTABLE)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")  # x86-64-v2 has no FMA to contract
+else()
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -ffp-contract=off -DNDEBUG")
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(OpenMP REQUIRED)

@@ -8,6 +8,7 @@
 
 #include <omp.h>
 
+#include "coupling/contact_pair.hpp"
 #include "solver/simulation.hpp"
 
 namespace bastion {
@@ -163,15 +164,8 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
             Fi += F;
             // Pair stiffness for the step: radial |E''| and transverse |E'|/r, the larger of its
             // values at r and at 0.8 r (a particle closing in during the step).
-            double kij = 0.0;
-            for (const double rr : {r, 0.8 * r}) {
-              const double d = 1e-4 * h;
-              auto E = [&](double x) { return std::pow(kern.value(std::max(x, 0.0), h) / W0, nexp); };
-              const double e2 = std::abs(E(rr + d) - 2.0 * E(rr) + E(std::abs(rr - d))) / (d * d);
-              const double g1 = kern.value(rr, h) / W0;
-              const double e1 = nexp * std::pow(g1, nexp - 1.0) / W0 * std::abs(kern.grad_over_r(rr, h));
-              kij = std::max(kij, pref * (e2 + e1));
-            }
+            const double kij = pref * std::max(contact::pair_stiffness<D>(kern, r, h, W0, nexp),
+                                               contact::pair_stiffness<D>(kern, 0.8 * r, h, W0, nexp));
             kp_[i] += kij;
             recs.push_back(PairRecord{F, pot, kij, s});
           }

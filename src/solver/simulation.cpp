@@ -1,6 +1,7 @@
 #include "solver/simulation.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,23 +43,43 @@ template <int D>
 void Simulation<D>::step() {
   const auto all = bodies();
   const double h = 0.5 * dt;
+  // Stage clock: adds the time since the last mark to one StepTimes field (no-op when off).
+  StepTimes* const pt = phase_times;
+  double mark = pt ? omp_get_wtime() : 0.0;
+  auto lap = [&](double StepTimes::*slot) {
+    if (!pt) return;
+    const double now = omp_get_wtime();
+    pt->*slot += now - mark;
+    mark = now;
+  };
   for (auto* b : all) b->kick(h);
   for (auto* b : all) b->drift(dt);
   time += dt;
+  lap(&StepTimes::kick_drift);
   for (auto* b : all) b->prepare(time);
   for (auto& i : interactions) i->prepare(*this, time);
+  lap(&StepTimes::prepare);
   for (auto* b : all) b->rates(dt);
+  lap(&StepTimes::rates);
   for (auto* b : all) b->update_materials(dt, time);
+  lap(&StepTimes::materials);
   for (auto* b : all) b->internal_forces(time);
+  lap(&StepTimes::forces);
   for (auto& i : interactions) i->forces(*this, time);
+  lap(&StepTimes::interactions);
   for (auto* b : all) b->finish_forces(dt);
+  lap(&StepTimes::finish);
   for (auto& i : interactions) i->constrain(*this, time);
+  lap(&StepTimes::interactions);
   for (auto* b : all) b->kick(h);
+  lap(&StepTimes::kick_drift);
   for (auto& i : interactions) i->end_step(*this, dt);
   ++cycle;
   const double dt_old = dt;
   compute_dt();
   dt = std::min(dt, run.dt_growth * dt_old);
+  lap(&StepTimes::finish);
+  if (pt) ++pt->steps;
 }
 
 template <int D>

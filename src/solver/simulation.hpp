@@ -30,6 +30,20 @@ struct RunControls {
   double energy_warning = 0.05;  // relative energy error that triggers a warning
 };
 
+/// Wall time of each stage of step(), summed over steps (s); filled only when
+/// Simulation::phase_times points to one (bench/, profiling).
+struct StepTimes {
+  double kick_drift = 0.0;    // kicks and drift
+  double prepare = 0.0;       // bodies' and interactions' prepare (neighbour lists)
+  double rates = 0.0;         // velocity gradients, density
+  double materials = 0.0;     // material update (EOS, strength, failure)
+  double forces = 0.0;        // bodies' internal forces
+  double interactions = 0.0;  // interaction forces and constraints (contact, ties, boundaries)
+  double finish = 0.0;        // finish_forces, end_step and the next stable dt
+  long steps = 0;
+  double total() const { return kick_drift + prepare + rates + materials + forces + interactions + finish; }
+};
+
 template <int D>
 class Simulation {
  public:
@@ -43,6 +57,7 @@ class Simulation {
   double dt = 0.0;    // s, the step about to be taken
   long cycle = 0;
   StepLimit limit;    // what set dt
+  StepTimes* phase_times = nullptr;  // when set, step() adds its stage times there
 
   /// Call once all bodies and interactions exist.
   void initialize();

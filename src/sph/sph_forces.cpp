@@ -1,0 +1,142 @@
+// SphSystem, forces stage: momentum and energy of every particle from its pair sums over the
+// pair cache of the rates stage. Pair terms: sph/pair_physics.hpp.
+#include <algorithm>
+#include <cmath>
+
+#include "sph/pair_physics.hpp"
+#include "sph/sph_system.hpp"
+
+namespace bastion {
+
+template <int D>
+void SphSystem<D>::internal_forces(double time) {
+  const size_t n = p.n_real;
+  const bool axi = opt_.axisymmetric;
+  const double alpha = opt_.alpha, beta = opt_.beta;
+  const bool use_as = any_art_stress_;
+  const double as_n = opt_.art_stress_n;
+  const double inv_shape_dp = 1.0 / kernel_.shape(1.0 / opt_.h_factor);
+  if (active_.size() != p.size()) {  // rates() sets it; guard for a caller that did not run them
+    active_.resize(p.size());
+    for (size_t k = 0; k < p.size(); ++k)
+      active_[k] = (p.pt.status[k < n ? k : p.ghost_source[k]] & kEroded) ? 0 : 1;
+    pair_cache_ok_ = false;
+  }
+  if (!pair_cache_ok_) fill_pair_cache();
+  // Per point (ghosts included): A_k = S_k B_k^-1 with S = sigma (r sigma axisymmetric), so a
+  // pair's stress force is m_j (A_i + A_j) grad W / (eta_i eta_j) (seed Eq. 6 form: A_k / eta_k^2).
+  const bool sq = opt_.rho_squared_form;
+  using MatD = std::array<double, D * D>;
+  // What the pair loop reads of a neighbour, A included, packed together (random access dominates).
+  fpk_.resize(p.size());
+  ForcesPacked* const pk = fpk_.data();
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < p.size(); ++k) {
+    ForcesPacked& pkk = pk[k];
+    pkk.x = p.x[k];
+    pkk.v = p.vp[k];
+    pkk.h = p.h[k];
+    pkk.c = p.pt.c[k];
+    pkk.eta = p.eta_w[k];
+    pkk.ieta = 1.0 / p.eta_w[k];
+    pkk.m = planar_mass(k);
+    Sym3 sg = p.pt.s[k];
+    const bool er = p.pt.status[k] & kEroded;
+    if (er) sg = Sym3{};
+    const double pr = er ? 0.0 : p.pt.p[k];
+    sg[0] -= pr; sg[1] -= pr; sg[2] -= pr;
+    if (axi) sg *= std::abs(p.x[k][0]);
+    const double scale = sq ? pkk.ieta * pkk.ieta : 1.0;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        double acc = 0.0;
+        for (int c = 0; c < D; ++c) acc += sg(a, c) * p.Binv[k](c, b);
+        pkk.A[b * D + a] = acc * scale;  // column-major: the pair loop runs over contiguous a
+      }
+  }
+  const uint32_t* const offs = nlist_.offsets().data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (size_t i = 0; i < n; ++i) {
+    Vec<D> acc{};
+    double de = 0.0, mu_max = 0.0;
+    const Vec<D> xi = p.x[i], vi = p.vp[i];
+    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
+    const MatD Ai = pk[i].A;
+    const bool eroded_i = p.pt.status[i] & kEroded;
+    if (!active_[i]) {  // eroded before this step: no pair forces, no heating (body forces only)
+      p.a[i] = Vec<D>{};
+      p.de[i] = 0.0;
+      p.mu_max[i] = 0.0;
+      continue;
+    }
+    // Pairs with an eroded neighbour are skipped on both sides, so pair forces stay equal and
+    // opposite (momentum exact) and match the velocity gradient of the rates (energy exact).
+    // The pair cache holds the active partners inside the support with f from rates().
+    const uint32_t* const cj = pair_j_.data() + offs[i];
+    const double* const cf = pair_f_.data() + offs[i];
+    const uint32_t cnt = pair_n_[i];
+    const bool as_i = use_as && as_on_[i];
+    for (uint32_t c = 0; c < cnt; ++c) {
+      const uint32_t j = cj[c];
+      const double f = cf[c];
+      const ForcesPacked& q = pk[j];
+      Vec<D> dx, dv;
+      double r2 = 0.0, vr = 0.0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - q.x[d];
+        dv[d] = vi[d] - q.v[d];
+      }
+      for (int d = 0; d < D; ++d) {
+        r2 += dx[d] * dx[d];
+        vr += dv[d] * dx[d];
+      }
+      sph::PairViscosity pv;
+      if (vr < 0.0) {  // on approach only
+        pv = sph::monaghan_viscosity(0.5 * (hi + q.h), vr, r2, 0.5 * (ci + q.c), 0.5 * (eti + q.eta), alpha, beta);
+        mu_max = std::max(mu_max, -pv.mu);
+      }
+      // Momentum in the (sigma_i + sigma_j) / (rho_i rho_j) form (Monaghan 1992 Eq. 3.4 family)
+      // with corrected gradients: exactly conservative with the sigma:D energy, and free of the
+      // spurious force a uniform pressure feels across a density jump in the seed Eq. 6 form.
+      const double w_ij = sq ? 1.0 : ieti * q.ieta;
+      const double mj = q.m;
+      Vec<D> g = sph::stress_pair_force<D>(Ai.data(), q.A.data(), w_ij, pv.visc, dx);
+      if (as_i || (use_as && as_on_[j])) {
+        // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
+        const double r = std::sqrt(r2);
+        const double hinv = 2.0 / (hi + q.h);
+        const double fij = kernel_.shape(r * hinv) * inv_shape_dp;
+        const double fn = sph::artificial_stress_factor(fij, as_n);
+        const Sym3 Ras = (fn * ieti * q.ieta) * (art_stress_[i] + art_stress_[j]);
+        const double as_work = sph::add_artificial_stress<D>(Ras, dx, dv, g);
+        de -= 0.5 * mj * f * as_work;  // its pair work, shared half and half: energy stays exact
+      }
+      const double mf = mj * f;
+      for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
+      // Viscous heating (the dissipative part of the pair work).
+      if (pv.visc != 0.0) de += 0.5 * mf * pv.visc * vr;
+    }
+    // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.
+    const double rho_w = axi ? eti / std::abs(xi[0]) : eti;
+    if (axi && !eroded_i) {
+      const double r = xi[0];
+      const double sig_tt = p.pt.s[i][2] - p.pt.p[i];
+      acc[0] -= sig_tt / (rho_w * r);
+    }
+    // Stress power sigma : D / rho with the velocity gradient of the rates pass: the same D the
+    // density and the deviator advanced with (de = p/rho^2 drho holds particle by particle) and
+    // the same weights as the momentum sums above, so total energy is conserved.
+    // A point eroding in this step has zero stress and still takes its share of the pair forces
+    // and of the viscous heating (its partners feel the reactions).
+    if (!eroded_i) de += stress_power(i);
+    p.a[i] = acc;
+    p.de[i] = de;
+    p.mu_max[i] = mu_max;
+  }
+}
+
+template void SphSystem<1>::internal_forces(double);
+template void SphSystem<2>::internal_forces(double);
+template void SphSystem<3>::internal_forces(double);
+
+}  // namespace bastion

@@ -1,0 +1,167 @@
+// SphSystem, rates stage: the velocity gradient of every particle from its pair sums
+// (corrected gradients), the continuity density and the next smoothing length; the pair cache
+// that the forces of the step reuse. Pair terms: sph/pair_physics.hpp.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "sph/gradient_correction.hpp"
+#include "sph/pair_physics.hpp"
+#include "sph/sph_system.hpp"
+
+namespace bastion {
+
+template <int D>
+void SphSystem<D>::rates(double dt) {
+  const size_t n = p.n_real;
+  const bool axi = opt_.axisymmetric;
+  // Predicted end-of-step velocity v_{n+1} ~ v_{n+1/2} + dt/2 a_n: the rates and the forces of
+  // this step both see it, so the work of the new forces and the heat they make pair up to
+  // second order in dt (as in leapfrog SPH codes, e.g. Price et al. 2018, Phantom, Sec. 2.3).
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) p.vp[i] = p.v[i] + 0.5 * dt * p.a[i];
+  const size_t np = p.size();
+#pragma omp parallel for schedule(static)
+  for (size_t g = n; g < np; ++g) {
+    p.vp[g] = p.vp[p.ghost_source[g]];
+    if (p.ghost_noslip[g]) { p.vp[g] = -p.vp[g]; continue; }
+    for (size_t pi = 0; pi < planes_.size(); ++pi)
+      if ((p.ghost_flip[g] >> pi) & 1) p.vp[g][planes_[pi].axis] = -p.vp[g][planes_[pi].axis];
+  }
+  // What the pair loop reads of a neighbour, packed in one cache line (random access is the
+  // cost of this loop, not the arithmetic).
+  rpk_.resize(p.size());
+  RatesPacked* const pk = rpk_.data();
+  pair_j_.resize(nlist_.pair_count());
+  pair_f_.resize(nlist_.pair_count());
+  pair_n_.resize(n);
+  const uint32_t* const offs = nlist_.offsets().data();
+  // Who takes part in this step's pair sums (rates and forces alike): the points not eroded
+  // when the step's rates begin. A point that erodes in this step's material update still
+  // closes the step's forces (with zero stress), so its pairs' work matches the stress power of
+  // the rates, and leaves every sum from the next step on.
+  active_.resize(p.size());
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < p.size(); ++k) {
+    pk[k] = RatesPacked{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
+    const size_t src = k < n ? k : p.ghost_source[k];
+    active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
+  }
+#pragma omp parallel for schedule(dynamic, 256)
+  for (size_t i = 0; i < n; ++i) {
+    if (!active_[i]) {  // eroded: out of the continuum, no rates (density, energy, h frozen)
+      p.L[i] = Mat3{};
+      p.Binv[i] = Sym3::identity();
+      pair_n_[i] = 0;
+      continue;
+    }
+    // Transposed sums (LsT[b][a] = L_ab), so that the inner loop runs over contiguous a:
+    // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W.
+    double LsT[D][D] = {}, BsT[D][D] = {};
+    const Vec<D> xi = p.x[i], vi = p.vp[i];
+    const double hi = p.h[i];
+    uint32_t* const cj = pair_j_.data() + offs[i];
+    double* const cf = pair_f_.data() + offs[i];
+    uint32_t cnt = 0;
+    for (uint32_t j : nlist_.neighbors(i)) {
+      if (!active_[j]) continue;
+      const RatesPacked& q = pk[j];
+      Vec<D> dx;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = xi[d] - q.x[d];
+        r2 += dx[d] * dx[d];
+      }
+      // Outside the support 2 h_ij = h_i + h_j with a margin far above round-off: the exact
+      // test of the kernel would give f = 0 too, so skipping sqrt and division changes nothing.
+      const double sup = hi + q.h;
+      if (r2 > sup * sup * (1.0 + 1e-9)) continue;
+      const double f = kernel_.grad_over_r_hinv(std::sqrt(r2), 2.0 / sup);
+      if (f == 0.0) continue;
+      cj[cnt] = j;  // kept for the forces of this step (same x and h there)
+      cf[cnt] = f;
+      ++cnt;
+      Vec<D> dvji;
+      for (int d = 0; d < D; ++d) dvji[d] = q.v[d] - vi[d];
+      sph::add_gradient_pair<D>(dvji, dx, q.vol * f, LsT, BsT);
+    }
+    pair_n_[i] = cnt;
+    Mat3 L;
+    Eigen::Matrix<double, D, D> B;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) { L(a, b) = LsT[b][a]; B(a, b) = BsT[b][a]; }
+    // Corrected gradients (sph/gradient_correction.hpp) for the velocity gradient and, through
+    // Binv, for the momentum equation.
+    const Sym3 Binv = opt_.gradient_correction ? sph::correct_gradient<D>(L, B, opt_.correction_floor) : Sym3::identity();
+    p.Binv[i] = Binv;
+    if (axi) L(2, 2) = vi[0] / xi[0];  // hoop rate v_r / r
+    p.L[i] = L;
+  }
+  pair_cache_ok_ = true;
+  // Second pass (the first one reads the densities of neighbours): the volumes the sums just
+  // used are kept as the forces' weights (eta_w), so continuity, momentum and energy use one set
+  // of volumes and energy stays exact; then density and the next smoothing length advance.
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    p.eta_w[i] = eta(i);
+    const double rho = p.pt.rho[i];
+    const double div = p.L[i].trace();
+    p.drho[i] = -rho * div;
+    if (dt > 0.0) p.pt.rho[i] = rho * std::exp(-dt * div);  // exponential: rho stays > 0
+    if (!active_[i]) { p.h_next[i] = p.h[i]; continue; }  // L = 0: rho stays, h stays
+    // (eta0 / eta)^(1/D): exact forms instead of pow (sqrt is correctly rounded, cbrt within an ulp).
+    const double er = p.eta0[i] / eta(i);
+    double ratio = er;
+    if constexpr (D == 2) ratio = std::sqrt(er);
+    else if constexpr (D == 3) ratio = std::cbrt(er);
+    p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], opt_.h_max_ratio * p.h0[i]);
+  }
+}
+
+template <int D>
+double SphSystem<D>::stress_power(size_t i) const {
+  if (p.pt.status[i] & kEroded) return 0.0;
+  Sym3 sg = p.pt.s[i];
+  sg[0] -= p.pt.p[i]; sg[1] -= p.pt.p[i]; sg[2] -= p.pt.p[i];
+  const double rho_w = opt_.axisymmetric ? p.eta_w[i] / std::abs(p.x[i][0]) : p.eta_w[i];
+  return ddot(sg, sym_part(p.L[i])) / rho_w;  // axisymmetric: L(2,2) = v_r / r gives the hoop work
+}
+
+template <int D>
+void SphSystem<D>::fill_pair_cache() {
+  // The pair selection and kernel factor of rates(), for a caller that did not run them.
+  const size_t n = p.n_real;
+  pair_j_.resize(nlist_.pair_count());
+  pair_f_.resize(nlist_.pair_count());
+  pair_n_.resize(n);
+  const uint32_t* const offs = nlist_.offsets().data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t cnt = 0;
+    if (active_[i]) {
+      const Vec<D> xi = p.x[i];
+      const double hi = p.h[i];
+      for (uint32_t j : nlist_.neighbors(i)) {
+        if (!active_[j]) continue;
+        const double f = kernel_.grad_over_r_hinv(norm(xi - p.x[j]), 2.0 / (hi + p.h[j]));
+        if (f == 0.0) continue;
+        pair_j_[offs[i] + cnt] = j;
+        pair_f_[offs[i] + cnt] = f;
+        ++cnt;
+      }
+    }
+    pair_n_[i] = cnt;
+  }
+  pair_cache_ok_ = true;
+}
+
+#define BASTION_SPH_RATES(D)                                        \
+  template void SphSystem<D>::rates(double);                         \
+  template double SphSystem<D>::stress_power(size_t) const;          \
+  template void SphSystem<D>::fill_pair_cache();
+BASTION_SPH_RATES(1)
+BASTION_SPH_RATES(2)
+BASTION_SPH_RATES(3)
+#undef BASTION_SPH_RATES
+
+}  // namespace bastion
