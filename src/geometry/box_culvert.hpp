@@ -1,6 +1,6 @@
 #pragma once
 // Single-cell reinforced-concrete box culvert in 2D plane strain (seed 000, section 3, and
-// ../shared/reference/seed-cases.md): a square ring of 4-node quads around the clear opening,
+// the seed cases' geometry choices, docs/validation.md): a square ring of 4-node quads around the clear opening,
 // with two layers of rebar (inner and outer face of every wall and slab) as 2-node trusses
 // that share nodes with the concrete ("the bars and the concrete elements are co-noded",
 // seed 000 section 2.4).

@@ -14,7 +14,7 @@
 //           (KratosMultiphysics, BSD, rht_concrete_3D_law.cpp); not checked against the paper.
 //  [WW1975] K. Willam, E. Warnke, Constitutive model for the triaxial behaviour of concrete,
 //           IABSE Proc. 19, 1975 (the Lode-angle factor R3).
-//  seed 001 Table 1 and /work/shared/reference/materials.md for the parameter values.
+//  seed 001 Table 1 and the sources listed in rht_presets.cpp for the parameter values.
 //
 // Failure surface [G2017 Eq. 5] (Pa):  Y_fail = fc Y*(p*, F_r) R3(theta, Q2(p*))
 //   Y*(p*, F_r), the compressive-meridian strength over fc ([BR2011]; materials.md table):
