@@ -49,3 +49,8 @@ foreach(script ${CLI_TESTS})
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:bastion> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_${name} PROPERTIES LABELS "default;cli")
 endforeach()
+# Under ASan the examples' check probes (up to 3e6 point-cycles each, 250 000-particle 3D
+# examples among them) took 20 min: two cycles each reach every example's step.
+if(BASTION_SANITIZE)
+  set_tests_properties(cli_examples_check PROPERTIES ENVIRONMENT "BASTION_CHECK_PROBE_CYCLES=2")
+endif()

@@ -73,12 +73,15 @@ struct Probe {
 
 /// Steps the (checked, thrown-away) model to 5 % of end_time, at most kProbeWork point-cycles
 /// (a few seconds; at least 5 cycles, at most 400), and extrapolates the rest of the run.
+/// max_cycles >= 0 (`check --probe-cycles N`) caps the probe instead; 0 runs none, and the
+/// estimate is end_time / initial dt.
 template <int D>
-Probe probe_cycles(Model<D>& model, double points) {
+Probe probe_cycles(Model<D>& model, double points, long max_cycles = -1) {
   constexpr double kProbeWork = 3e6;
   auto& sim = *model.sim;
   const double end = sim.run.end_time;
-  const long limit = std::clamp(static_cast<long>(kProbeWork / std::max(points, 1.0)), 5L, 400L);
+  const long limit = max_cycles >= 0 ? max_cycles
+                                     : std::clamp(static_cast<long>(kProbeWork / std::max(points, 1.0)), 5L, 400L);
   std::vector<double> times, dts;
   Probe p;
   // A contact or tie set dt (body -1; so does [run] max_time_step, "dt_max", which is not one).

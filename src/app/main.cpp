@@ -43,6 +43,11 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "read and check a scenario, run zero cycles, print mass and time step");
   check_cmd->add_option("scenario", check_file, "scenario file")->required()->check(CLI::ExistingFile);
   check_cmd->add_option("--set", check_sets, set_help)->allow_extra_args(false);
+  long check_probe = -1;
+  check_cmd->add_option("--probe-cycles", check_probe,
+                        "step at most N cycles to estimate the run's cycles (default: a few seconds of work; 0: no "
+                        "probe, end_time / initial dt)")
+      ->check(CLI::Range(0L, 1000000L));
 
   std::string estimate_file;
   auto* estimate_cmd = app.add_subcommand(
@@ -71,7 +76,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*run_cmd) return bastion::run_scenario(run);
-  if (*check_cmd) return bastion::check_scenario(check_file, check_sets);
+  if (*check_cmd) return bastion::check_scenario(check_file, check_sets, check_probe);
   if (*estimate_cmd) return bastion::estimate_scenario(estimate_file, estimate_sets);
   for (const auto* sub : app.get_subcommands())
     if (sub->get_name() == "keys" || sub->get_name() == "material" || sub->get_name() == "study" ||

@@ -210,7 +210,7 @@ int run_dim(const Params& root, const RunArgs& args) {
 }
 
 template <int D>
-int check_dim(const Params& root, const std::string& path, const std::vector<std::string>& sets) {
+int check_dim(const Params& root, const std::string& path, const std::vector<std::string>& sets, long probe_max) {
   Model<D> model = build_model<D>(root);
   auto& sim = *model.sim;
   sim.initialize();
@@ -250,13 +250,17 @@ int check_dim(const Params& root, const std::string& path, const std::vector<std
   // (app/check_estimates.hpp): the model is stepped and thrown away.
   const OutputSizes sizes = measure_output(model);
   const double points = static_cast<double>(n + elements);
-  const Probe probe = probe_cycles(model, points);
+  const Probe probe = probe_cycles(model, points, probe_max);
   const double cycles = probe.estimate.cycles;
-  fmt::print("estimated cycles to end_time {:.4e} s: {:.0f} (end_time / initial dt: {:.0f}; from a probe of {} "
-             "cycles to t = {:.3e} s, dt ~ t^{:.2f}{})\n",
-             sim.run.end_time, cycles, sim.run.end_time / dt0, probe.cycles, probe.time, probe.estimate.exponent,
-             probe.estimate.held_min ? ", an interaction set dt: the probe's late mean held"
-                                                 : (probe.estimate.fitted ? "" : ", held"));
+  if (probe.cycles == 0)
+    fmt::print("estimated cycles to end_time {:.4e} s: {:.0f} (end_time / initial dt, no probe)\n", sim.run.end_time,
+               cycles);
+  else
+    fmt::print("estimated cycles to end_time {:.4e} s: {:.0f} (end_time / initial dt: {:.0f}; from a probe of {} "
+               "cycles to t = {:.3e} s, dt ~ t^{:.2f}{})\n",
+               sim.run.end_time, cycles, sim.run.end_time / dt0, probe.cycles, probe.time, probe.estimate.exponent,
+               probe.estimate.held_min ? ", an interaction set dt: the probe's late mean held"
+                                       : (probe.estimate.fitted ? "" : ", held"));
   if (!probe.stopped.empty()) fmt::print("warning: the probe stopped: {}\n", probe.stopped);
   const double T = sim.run.end_time, oi = sim.run.output_interval, hi = sim.run.history_interval;
   const double frames = 1.0 + (oi > 0.0 ? std::floor(T / oi + 1e-9) : 1.0);
@@ -269,7 +273,8 @@ int check_dim(const Params& root, const std::string& path, const std::vector<std
     fmt::print("warning: {:.0f} frames, {:.3g} GB of output (more than {:.0f} frames or {:.0f} GB): is output_interval "
                "= {:.3e} s meant?\n",
                frames, total / 1e9, kOutputFramesWarning, kOutputBytesWarning / 1e9, oi);
-  fmt::print("check passed: nothing written (the probe stepped the checked model, then dropped it)\n");
+  fmt::print("check passed: nothing written{}\n",
+             probe.cycles > 0 ? " (the probe stepped the checked model, then dropped it)" : "");
   return 0;
 }
 
@@ -309,7 +314,9 @@ template <int D> struct EstimateF {
   static int go(const Params& r, const std::string& p, const std::vector<std::string>& s) { return estimate_dim<D>(r, p, s); }
 };
 template <int D> struct CheckF {
-  static int go(const Params& r, const std::string& p, const std::vector<std::string>& s) { return check_dim<D>(r, p, s); }
+  static int go(const Params& r, const std::string& p, const std::vector<std::string>& s, long n) {
+    return check_dim<D>(r, p, s, n);
+  }
 };
 
 }  // namespace
@@ -357,9 +364,9 @@ void validate_scenario(const std::string& scenario, const std::vector<std::strin
   dispatch<BuildF>(root, read_header(root).dimension);
 }
 
-int check_scenario(const std::string& scenario, const std::vector<std::string>& sets) {
+int check_scenario(const std::string& scenario, const std::vector<std::string>& sets, long probe_cycles) {
   return guarded(scenario, sets, "error: initial state is not valid: ",
-                 [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario, sets); });
+                 [&](const Params& root, int dim) { return dispatch<CheckF>(root, dim, scenario, sets, probe_cycles); });
 }
 
 int estimate_scenario(const std::string& scenario, const std::vector<std::string>& sets) {

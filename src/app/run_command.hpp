@@ -21,7 +21,9 @@ int run_scenario(const RunArgs& args);
 /// Read the scenario, apply the overrides and build the model (no output): throws InputError
 /// (or NumericalError for an invalid initial state) as `bastion check` would report it.
 void validate_scenario(const std::string& scenario, const std::vector<std::string>& sets);
-int check_scenario(const std::string& scenario, const std::vector<std::string>& sets = {});
+/// probe_cycles: the most cycles `check` steps to estimate the run's (-1: automatic, a few
+/// seconds of work; 0: no probe).
+int check_scenario(const std::string& scenario, const std::vector<std::string>& sets = {}, long probe_cycles = -1);
 int estimate_scenario(const std::string& scenario, const std::vector<std::string>& sets = {});
 
 }  // namespace bastion

@@ -5,10 +5,14 @@
 set -u
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1  # the probes of check: no spinning threads on shared cores
 bin=$1; src=$2
+# The sanitizer build (tests/CMakeLists.txt) caps the probe at a few cycles: each example's step
+# is still reached under ASan, and the full probe's stability check runs in the default suite.
+probe=()
+[ -n "${BASTION_CHECK_PROBE_CYCLES:-}" ] && probe=(--probe-cycles "$BASTION_CHECK_PROBE_CYCLES")
 fail=0; n=0
 for f in "$src"/examples/*.toml "$src"/examples/*/*.toml; do
   n=$((n+1))
-  if out=$("$bin" check "$f" 2>&1) && est=$("$bin" estimate "$f" 2>&1); then
+  if out=$("$bin" check "${probe[@]}" "$f" 2>&1) && est=$("$bin" estimate "$f" 2>&1); then
     echo "ok   ${f#"$src"/examples/}: $(echo "$out" | grep 'initial stable time step' | head -1)"
     # The examples are plausible: no material or output-size warning (app/material_echo.hpp).
     if echo "$out" | grep -q '^warning'; then

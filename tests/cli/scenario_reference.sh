@@ -22,7 +22,7 @@ rm -f /tmp/keys_err.$$
 n=0
 for f in "$src"/examples/*.toml "$src"/examples/*/*.toml $(find "$src/tests/data" -name '*.toml' | sort); do
   n=$((n+1))
-  out=$(BASTION_SCHEMA_STRICT=1 "$bin" check "$f" 2>&1)
+  out=$(BASTION_SCHEMA_STRICT=1 "$bin" check --probe-cycles 0 "$f" 2>&1)  # keys are read at build: no probe
   if printf '%s\n' "$out" | grep -q 'internal:'; then
     echo "FAIL ${f#"$src"/}: $(printf '%s\n' "$out" | grep 'internal:' | head -3)"; fail=1
   fi
