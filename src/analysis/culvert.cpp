@@ -58,6 +58,19 @@ void WallDisplacement::sample(double time, const std::vector<Vec<2>>& x0, const 
   defl_.final = sign_ * (u[defl_node_][0] - rigid);
 }
 
+std::vector<double> WallDisplacement::pack() const {
+  return {disp_.value, disp_.time, disp_.height, disp_.final, defl_.value, defl_.time, defl_.height, defl_.final,
+          static_cast<double>(disp_node_), static_cast<double>(defl_node_)};
+}
+
+void WallDisplacement::unpack(const std::vector<double>& v) {
+  if (v.size() != 10) return;
+  disp_ = {v[0], v[1], v[2], v[3]};
+  defl_ = {v[4], v[5], v[6], v[7]};
+  disp_node_ = static_cast<size_t>(v[8]);
+  defl_node_ = static_cast<size_t>(v[9]);
+}
+
 void PeakStress::sample(double t, const std::vector<Vec<2>>& centres, const std::vector<double>& sxx) {
   for (size_t k = 0; k < sxx.size(); ++k)
     if (sxx[k] < value) value = sxx[k], time = t, where = centres[k];

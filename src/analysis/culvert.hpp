@@ -60,6 +60,9 @@ class WallDisplacement {
   };
   const Peak& displacement() const { return disp_; }
   const Peak& deflection() const { return defl_; }
+  /// The peaks and their nodes as plain values (a checkpoint), and back.
+  std::vector<double> pack() const;
+  void unpack(const std::vector<double>& v);
 
  private:
   double sign_;

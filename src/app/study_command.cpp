@@ -29,6 +29,7 @@ struct StudyArgs {
   int jobs = 1;
   std::string out;
   bool no_plots = false;
+  bool check = false;  // read and build every case, run none
 };
 
 struct PlotArgs {
@@ -76,6 +77,12 @@ int run_study(const StudyArgs& a) {
   } catch (const NumericalError& e) {  // as `bastion check` of that case
     fmt::print(stderr, "error: initial state is not valid: {}\nnothing run, nothing written\n", e.what());
     return exit_code::numerical;
+  }
+  if (a.check) {
+    fmt::print("study {}: base {}, {} case(s) read and built; nothing run, nothing written\n", a.file, spec.base,
+               spec.cases.size());
+    for (const auto& c : spec.cases) fmt::print("  case {}: {} override(s)\n", c.name, c.sets.size());
+    return exit_code::ok;
   }
   fs::create_directories(spec.out + "/logs");
   const int jobs = std::max(1, std::min<int>(a.jobs, static_cast<int>(spec.cases.size())));
@@ -153,6 +160,7 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "cases run at once, as child processes (default 1)")->check(CLI::Range(1, 256));
   cmd->add_option("--out", a->out, "output folder (default: the study file's [study] out)");
   cmd->add_flag("--no-plots", a->no_plots, "write the tables only");
+  cmd->add_flag("--check", a->check, "read and build every case (as bastion check), run none, write nothing");
   cmd->callback([a]() {
     int rc = exit_code::other;
     try {

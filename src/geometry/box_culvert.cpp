@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -26,6 +27,63 @@ std::vector<double> lines_through(std::vector<double> lines, double h) {
     for (long k = 1; k < n; ++k) x.push_back(a + (b - a) * static_cast<double>(k) / n);
     x.push_back(b);
   }
+  return x;
+}
+
+// Soil lines strictly inside (a, b): element size h(x) = min(hmax, h0 + (g - 1) dist(x, fine))
+// (what a chain growing by g from h0 at the fine intervals gives), nodes at equal steps of
+// s(x) = int dx / h(x) (the structured mesher's focus grading, with intervals for points).
+std::vector<double> graded_fill(double a, double b, double h0, double g, double hmax,
+                                const std::vector<std::pair<double, double>>& fine) {
+  auto h = [&](double x) {
+    double d = std::numeric_limits<double>::infinity();
+    for (auto [lo, hi] : fine) d = std::min(d, x < lo ? lo - x : (x > hi ? x - hi : 0.0));
+    return std::min(hmax, h0 + (g - 1.0) * d);
+  };
+  constexpr int kSteps = 4000;
+  std::vector<double> sx(kSteps + 1, 0.0);
+  const double dx = (b - a) / kSteps;
+  for (int k = 1; k <= kSteps; ++k) sx[k] = sx[k - 1] + 0.5 * dx * (1.0 / h(a + (k - 1) * dx) + 1.0 / h(a + k * dx));
+  const long n = std::max(1L, std::lround(sx[kSteps]));
+  std::vector<double> x;
+  int k = 1;
+  for (long i = 1; i < n; ++i) {
+    const double target = sx[kSteps] * static_cast<double>(i) / static_cast<double>(n);
+    while (sx[k] < target) ++k;
+    const double f = (target - sx[k - 1]) / (sx[k] - sx[k - 1]);
+    x.push_back(a + (k - 1 + f) * dx);
+  }
+  return x;
+}
+
+// One axis of the culvert with soil: the culvert's lines (with the hole's edges that fall in
+// its extent) at element_size, and graded soil lines from the culvert and the hole outward.
+std::vector<double> soil_axis(std::vector<double> culvert_lines, double lo, double hi, double hole_lo, double hole_hi,
+                              bool hole, double h_culvert, double h0, double g, double hmax) {
+  const double c0 = *std::min_element(culvert_lines.begin(), culvert_lines.end());
+  const double c1 = *std::max_element(culvert_lines.begin(), culvert_lines.end());
+  std::vector<double> fixed{lo, hi};
+  std::vector<std::pair<double, double>> fine{{c0, c1}};
+  if (hole) {
+    fine.push_back({hole_lo, hole_hi});
+    for (double e : {hole_lo, hole_hi}) {
+      if (e > c0 && e < c1) culvert_lines.push_back(e);
+      else if (e > lo && e < hi) fixed.push_back(e);
+    }
+  }
+  std::vector<double> x = lines_through(culvert_lines, h_culvert);
+  fixed.push_back(c0);
+  fixed.push_back(c1);
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  for (size_t i = 0; i + 1 < fixed.size(); ++i) {
+    const double a = fixed[i], b = fixed[i + 1];
+    if (a >= c0 && b <= c1) continue;  // the culvert's own lines
+    if (a != c0 && a != c1) x.push_back(a);
+    for (double v : graded_fill(a, b, h0, g, hmax, fine)) x.push_back(v);
+  }
+  if (hi != c1) x.push_back(hi);
+  std::sort(x.begin(), x.end());
   return x;
 }
 
@@ -69,13 +127,35 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
     for (double v : {-(ox - o), -(bx + o), bx + o, ox - o}) lx.push_back(v);
     for (double v : {-(oy - o), -(by + o), by + o, oy - o}) ly.push_back(v);
   }
-  std::vector<double> xs = lines_through(lx, s.element_size), ys = lines_through(ly, s.element_size);
-  for (auto& v : xs) v += cx;
-  for (auto& v : ys) v += cy;
+  for (auto& v : lx) v += cx;
+  for (auto& v : ly) v += cy;
+  std::vector<double> xs, ys;
+  if (s.has_soil) {
+    if (!(s.soil_lo[0] < cx - ox && cx + ox < s.soil_hi[0] && s.soil_lo[1] < cy - oy && cy + oy < s.soil_hi[1]))
+      throw std::invalid_argument(fmt::format(
+          "the soil block [{}, {}] x [{}, {}] m must hold the culvert [{}, {}] x [{}, {}] m inside it", s.soil_lo[0],
+          s.soil_hi[0], s.soil_lo[1], s.soil_hi[1], cx - ox, cx + ox, cy - oy, cy + oy));
+    if (s.has_hole && s.hole_lo[0] < cx + ox && s.hole_hi[0] > cx - ox && s.hole_lo[1] < cy + oy && s.hole_hi[1] > cy - oy)
+      throw std::invalid_argument("the soil's hole overlaps the culvert: expected soil between them");
+    const double h0 = s.soil_element_size > 0.0 ? s.soil_element_size : s.element_size;
+    if (!(s.soil_growth >= 1.0) || !(s.soil_max_element_size >= h0))
+      throw std::invalid_argument(fmt::format("soil growth must be >= 1 and max_element_size >= element_size ({} m)", h0));
+    for (int k = 0; k < 2; ++k) {
+      auto& out_lines = k == 0 ? xs : ys;
+      out_lines = soil_axis(k == 0 ? lx : ly, s.soil_lo[k], s.soil_hi[k], s.hole_lo[k], s.hole_hi[k], s.has_hole,
+                            s.element_size, h0, s.soil_growth, s.soil_max_element_size);
+    }
+  } else {
+    xs = lines_through(lx, s.element_size);
+    ys = lines_through(ly, s.element_size);
+  }
   const int nx = static_cast<int>(xs.size()), ny = static_cast<int>(ys.size());
   const int ixa = index_of(xs, cx - bx), ixb = index_of(xs, cx + bx);
   const int iya = index_of(ys, cy - by), iyb = index_of(ys, cy + by);
+  const int ic0 = index_of(xs, cx - ox), ic1 = index_of(xs, cx + ox);  // the culvert's outer faces
+  const int jc0 = index_of(ys, cy - oy), jc1 = index_of(ys, cy + oy);
   auto in_opening = [&](int i, int j) { return i >= ixa && i < ixb && j >= iya && j < iyb; };  // cell (i, j)
+  auto in_culvert = [&](int i, int j) { return i >= ic0 && i < ic1 && j >= jc0 && j < jc1 && !in_opening(i, j); };
 
   BoxCulvert out;
   Mesh<2>& m = out.mesh;
@@ -91,12 +171,23 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
   Mesh<2>::Block conc;
   conc.type = ElementType::Quad4;
   conc.part = m.part_index(s.concrete_part);
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      if (in_opening(i, j)) continue;
+  for (int j = jc0; j < jc1; ++j)
+    for (int i = ic0; i < ic1; ++i) {
+      if (!in_culvert(i, j)) continue;
       for (int c : {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}) conc.connectivity.push_back(c);
     }
   m.blocks.push_back(std::move(conc));
+  if (s.has_soil) {  // every cell outside the culvert's outer faces (the hole is cut out below)
+    Mesh<2>::Block soil;
+    soil.type = ElementType::Quad4;
+    soil.part = m.part_index(s.soil_part);
+    for (int j = 0; j + 1 < ny; ++j)
+      for (int i = 0; i + 1 < nx; ++i) {
+        if (i >= ic0 && i < ic1 && j >= jc0 && j < jc1) continue;
+        for (int c : {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}) soil.connectivity.push_back(c);
+      }
+    m.blocks.push_back(std::move(soil));
+  }
 
   // Faces: outer boundary counter-clockwise (normal out of the concrete into the soil); the
   // opening's boundary clockwise (normal out of the concrete into the opening).
@@ -115,10 +206,16 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
       ns.push_back(b);
     }
   };
-  edge_run("outer_ymin", 0, 0, nx - 1, 0);
-  edge_run("outer_xmax", nx - 1, 0, nx - 1, ny - 1);
-  edge_run("outer_ymax", nx - 1, ny - 1, 0, ny - 1);
-  edge_run("outer_xmin", 0, ny - 1, 0, 0);
+  edge_run("outer_ymin", ic0, jc0, ic1, jc0);
+  edge_run("outer_xmax", ic1, jc0, ic1, jc1);
+  edge_run("outer_ymax", ic1, jc1, ic0, jc1);
+  edge_run("outer_xmin", ic0, jc1, ic0, jc0);
+  if (s.has_soil) {  // the soil block's faces, outward from the soil
+    edge_run("ymin", 0, 0, nx - 1, 0);
+    edge_run("xmax", nx - 1, 0, nx - 1, ny - 1);
+    edge_run("ymax", nx - 1, ny - 1, 0, ny - 1);
+    edge_run("xmin", 0, ny - 1, 0, 0);
+  }
   edge_run("inner_ymin", ixb, iya, ixa, iya);
   edge_run("inner_xmin", ixa, iya, ixa, iyb);
   edge_run("inner_ymax", ixa, iyb, ixb, iyb);
@@ -187,7 +284,23 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
   auto& all = m.node_sets["all"];
   all.resize(m.nodes.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  orient_face_sets(m);  // already outward by construction; this only confirms it
+  if (!s.has_soil) {
+    orient_face_sets(m);  // already outward by construction; this only confirms it
+    return out;
+  }
+  // With soil the culvert's outer faces are shared with soil quads: orienting them by the first
+  // quad holding them could turn them into the concrete, so they keep their construction order.
+  if (s.has_hole) {
+    const Vec<2> lo = s.hole_lo, hi = s.hole_hi;
+    const int conc_part = m.part_index(s.concrete_part);
+    for (const auto& b : m.blocks)  // the hole is checked against the culvert above; the opening stays empty
+      if (b.part == conc_part && b.type == ElementType::Quad4 && b.size() == 0) throw std::logic_error("box culvert: no concrete");
+    const size_t gone = remove_elements<2>(
+        m, [&](const Vec<2>& c) { return c[0] > lo[0] && c[0] < hi[0] && c[1] > lo[1] && c[1] < hi[1]; }, "hole");
+    if (gone == 0) throw std::invalid_argument("the soil's hole holds no element centre: expected a hole larger than an element");
+  }
+  out.gauge_nodes.clear();  // renumbered by the cut
+  for (size_t k = 0; k < out.gauges.size(); ++k) out.gauge_nodes.push_back(m.node_sets["gauge_" + std::to_string(k + 1)].at(0));
   return out;
 }
 
@@ -213,6 +326,35 @@ BoxCulvert box_culvert_from_params(const Params& t) {
   s.concrete_part = t.string("concrete_part", s.concrete_part);
   s.rebar_part = t.string("rebar_part", s.rebar_part);
   if (s.concrete_part == s.rebar_part) t.fail("rebar_part", "expected a name different from concrete_part");
+  if (t.has("soil")) {
+    const Params& so = t.table("soil");
+    s.has_soil = true;
+    const auto a = so.numbers("min", 2), b = so.numbers("max", 2);
+    s.soil_lo = Vec<2>{{a[0], a[1]}};
+    s.soil_hi = Vec<2>{{b[0], b[1]}};
+    s.soil_element_size = so.positive("element_size", s.element_size);
+    s.soil_growth = so.number_in("growth", s.soil_growth, 1.0, 10.0);
+    s.soil_max_element_size = so.positive("max_element_size", s.soil_max_element_size);
+    if (s.soil_max_element_size < s.soil_element_size)
+      so.fail("max_element_size", fmt::format("found {} m, expected at least element_size = {} m", s.soil_max_element_size,
+                                              s.soil_element_size));
+    s.soil_part = so.string("part", s.soil_part);
+    if (s.soil_part == s.concrete_part || s.soil_part == s.rebar_part)
+      so.fail("part", "expected a name different from concrete_part and rebar_part");
+    if (so.has("hole")) {
+      const Params& h = so.table("hole");
+      const auto c = h.numbers("min", 2), d = h.numbers("max", 2);
+      if (!(c[0] < d[0] && c[1] < d[1])) h.fail("max", "expected max above min on both axes");
+      s.has_hole = true;
+      s.hole_lo = Vec<2>{{c[0], c[1]}};
+      s.hole_hi = Vec<2>{{d[0], d[1]}};
+    }
+    try {
+      return box_culvert(s);
+    } catch (const std::invalid_argument& e) {
+      so.fail(std::string(e.what()).find("hole") != std::string::npos ? "hole" : "min", e.what());
+    }
+  }
   const long cells = std::lround((s.span + 2 * s.wall) / s.element_size) * std::lround((s.height + 2 * s.slab) / s.element_size);
   if (cells > 50000000L) t.fail("element_size", fmt::format("about {} elements: expected at most 5e7", cells));
   try {

@@ -23,6 +23,20 @@
 //   near_side = "xmin"                the wall that faces the charge ("xmin" or "xmax"): gauges 1-3
 //   concrete_part = "culvert", rebar_part = "rebar"
 //
+//   soil = { min = [x, y], max = [x, y], ... }   the soil around it on the same nodes (below)
+//
+// The soil (seed 000: the culvert and the soil around it are FE, the interface fully bonded):
+// the culvert's mesh lines run on through a soil block [min, max] (the ground at max y), so
+// soil and concrete share the nodes of the culvert's outer faces. Outside the culvert the lines
+// are graded: element size element_size (the culvert's) within the culvert's and the hole's
+// extent on each axis, growing by `growth` per element away from them up to max_element_size.
+//   element_size = (the culvert's)   m
+//   growth = 1.1, max_element_size = 1.0 (m)
+//   hole = { min = [x, y], max = [x, y] }   no soil there (the SPH region around the charge);
+//                                           its edges are mesh lines; face/node set "hole"
+//   part = "soil"                           name of the soil element group
+// Soil sets: xmin, xmax, ymin, ymax (the block's faces, outward from the soil), hole.
+//
 // Sets (node sets and face sets, faces outward from the concrete, see mesh_tools.hpp):
 //   outer, outer_xmin, outer_xmax, outer_ymin, outer_ymax   faces against the soil
 //   inner, inner_xmin, inner_xmax, inner_ymin, inner_ymax   faces of the opening
@@ -57,6 +71,15 @@ struct BoxCulvertSpec {
   int near_side = -1;         // -1: wall at x min faces the charge; +1: x max
   std::string concrete_part = "culvert";
   std::string rebar_part = "rebar";
+  // The surrounding soil (header): none unless has_soil.
+  bool has_soil = false;
+  Vec<2> soil_lo{}, soil_hi{};  // m
+  double soil_element_size = 0.0;  // m, 0: element_size
+  double soil_growth = 1.1;
+  double soil_max_element_size = 1.0;  // m
+  bool has_hole = false;
+  Vec<2> hole_lo{}, hole_hi{};  // m
+  std::string soil_part = "soil";
 };
 
 struct BoxCulvert {

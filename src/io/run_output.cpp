@@ -79,6 +79,36 @@ nlohmann::json crater_report(const CraterResult& c, Listing& listing) {
   return j;
 }
 
+/// summary.json's "culvert" object and the listing's culvert lines (analysis/culvert_monitor.hpp).
+nlohmann::json culvert_report(const CulvertResult& c, Listing& listing) {
+  auto peak = [](const WallDisplacement::Peak& p) {
+    return nlohmann::json{{"peak_m", p.value}, {"time_s", p.time}, {"height_m", p.height}, {"permanent_m", p.final}};
+  };
+  nlohmann::json damage = nlohmann::json::object();
+  for (int k = 0; k < kCulvertMembers; ++k)
+    damage[culvert_member_name(static_cast<CulvertMember>(k))] = {
+        {"area_m2", c.damage.area[k]}, {"above_half_m2", c.damage.above_half[k]}, {"above_0_9_m2", c.damage.above_09[k]}};
+  nlohmann::json j{{"near_wall_displacement", peak(c.displacement)},
+                   {"near_wall_deflection", peak(c.deflection)},
+                   {"peak_horizontal_stress",
+                    {{"value_Pa", c.stress.value}, {"time_s", c.stress.time}, {"where_m", {c.stress.where[0], c.stress.where[1]}}}},
+                   {"damaged_area", damage}};
+  listing.line("culvert (near side wall: horizontal, towards the opening +; areas m2 per metre):");
+  listing.line(fmt::format("  wall displacement: peak {:.4g} mm at t = {:.4g} ms, y = {:.3f} m; permanent {:.4g} mm",
+                           1e3 * c.displacement.value, 1e3 * c.displacement.time, c.displacement.height,
+                           1e3 * c.displacement.final));
+  listing.line(fmt::format("  wall deflection (ends' mean removed): peak {:.4g} mm at t = {:.4g} ms, y = {:.3f} m; "
+                           "permanent {:.4g} mm",
+                           1e3 * c.deflection.value, 1e3 * c.deflection.time, c.deflection.height, 1e3 * c.deflection.final));
+  listing.line(fmt::format("  peak horizontal stress {:.4g} MPa at t = {:.4g} ms, [{:.3f}, {:.3f}] m", c.stress.value / 1e6,
+                           1e3 * c.stress.time, c.stress.where[0], c.stress.where[1]));
+  for (int k = 0; k < kCulvertMembers; ++k)
+    listing.line(fmt::format("  {:<12} area {:.4g}, damage > 0.5: {:.4g}, > 0.9: {:.4g}",
+                             culvert_member_name(static_cast<CulvertMember>(k)), c.damage.area[k], c.damage.above_half[k],
+                             c.damage.above_09[k]));
+  return j;
+}
+
 }  // namespace
 
 template <int D>
@@ -263,6 +293,8 @@ void RunOutput<D>::write_history() {
       fe_gauge_csv_[g].row(vals);
     }
   }
+  if constexpr (D == 2)
+    if (model_.culvert && model_.fe) model_.culvert->sample(*model_.fe, sim.time);
   if (!sim.sph) return;
   const auto& q = gauge_quantities();
   auto col = [&](const char* name) { return static_cast<size_t>(std::find(q.begin(), q.end(), name) - q.begin()); };
@@ -336,6 +368,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   j["rigid_bodies"] = rigid_.summary();
   if constexpr (D == 2) {
     if (model_.crater && sim.sph) j["crater"] = crater_report(model_.crater->measure(sim.sph->p), listing_);
+    if (model_.culvert && model_.fe) j["culvert"] = culvert_report(model_.culvert->result(*model_.fe), listing_);
   }
   j["elements"] = elements;
   if (wall_s > 0.0 && elements > 0) j["element_steps_per_second"] = static_cast<double>(elements) * sim.cycle / wall_s;

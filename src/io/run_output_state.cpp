@@ -60,6 +60,8 @@ void RunOutput<D>::visit_state(StateVisitor& v) {
   v.array("files.rows", rows);
   v.array("files.columns", columns);
   rigid_.visit_state(v);  // loading: checks its files, cuts nothing yet
+  if constexpr (D == 2)
+    if (model_.culvert) model_.culvert->visit_state(v);
   if (!v.loading()) return;
 
   // Restart: entries back, files checked first (nothing is cut unless all are there), then cut.

@@ -366,6 +366,12 @@ Model<D> build_model(const Params& scenario) {
     }
   }
 
+  // [culvert]: the box culvert's response, sampled with the history (analysis/culvert_monitor.hpp).
+  if (root.has("culvert")) {
+    if constexpr (D == 2) model.culvert = read_culvert(root, model.fe, hdr.axisymmetric);
+    else root.table("culvert").fail("part", fmt::format("found [culvert] with dimension = {}, expected dimension = 2", D));
+  }
+
   root.finish();
   return model;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/crater_monitor.hpp"
+#include "analysis/culvert_monitor.hpp"
 #include "core/params.hpp"
 #include "model/build_fe.hpp"
 #include "solver/gauges.hpp"
@@ -40,6 +41,7 @@ struct Model {
   std::vector<FeGauge<D>> fe_gauges;    // [[gauges]] with a `part`
   std::vector<std::string> start_notes; // [run] start_from: what was carried (model/start_from.hpp)
   std::shared_ptr<CraterMonitor> crater;  // [crater] (2D only), null without one
+  std::shared_ptr<CulvertMonitor> culvert;  // [culvert] (2D planar only), null without one
 };
 
 /// Build everything and run root.finish() (unknown keys). Nothing is written to disk.

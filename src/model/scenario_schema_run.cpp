@@ -1,4 +1,4 @@
-// Scenario keys: The top level, [run], [sph], [fe], [gravity], [crater], [[gauges]], [[deposits]].
+// Scenario keys: The top level, [run], [sph], [fe], [gravity], [crater], [culvert], [[gauges]], [[deposits]].
 // Each row: table, key, type, unit, default, range, meaning (core/schema.hpp says what each
 // field may hold). The builders' reads are checked against these rows (Params::check_read), and
 // docs/scenario-reference.md is printed from them: change a key here and in its builder together.
@@ -20,6 +20,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "SPH-Lagrange contacts (penalty potential)"},
       {"scenario", "crater", "table:crater", "", "(none)", "",
        "crater measurement at the end of a 2D run"},
+      {"scenario", "culvert", "table:culvert", "", "(none)", "",
+       "box culvert response measurements over a 2D planar run"},
       {"scenario", "deposits", "tables:deposits", "", "(none)", "",
        "energy deposits (point-blast sources) spread over the particles within a radius"},
       {"scenario", "gauges", "tables:gauges", "", "(none)", "",
@@ -136,6 +138,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "energy deposited"},
       {"deposits", "radius", "number", "m", "(required)", "> 0",
        "radius over which the energy is spread (kernel-weighted)"},
+      {"culvert", "part", "string", "", "(required)", "",
+       "the concrete part, meshed as a box_culvert (its outline)"},
       {"crater", "airborne_speed", "number", "m/s", "2", "> 0",
        "soil slower than this is never in flight"},
       {"crater", "bin", "number", "m", "(the soil's spacing)", "> 0",

@@ -12,6 +12,11 @@ probe=()
 fail=0; n=0
 for f in "$src"/examples/*.toml "$src"/examples/*/*.toml; do
   n=$((n+1))
+  if grep -q '^\[study\]' "$f"; then  # a study file: every case reads and builds
+    if out=$("$bin" study --check "$f" 2>&1); then echo "ok   ${f#"$src"/examples/}: $(echo "$out" | head -1)"
+    else echo "FAIL ${f#"$src"/examples/}: $out"; fail=$((fail+1)); fi
+    continue
+  fi
   if out=$("$bin" check "${probe[@]}" "$f" 2>&1) && est=$("$bin" estimate "$f" 2>&1); then
     echo "ok   ${f#"$src"/examples/}: $(echo "$out" | grep 'initial stable time step' | head -1)"
     # The examples are plausible: no material or output-size warning (app/material_echo.hpp).

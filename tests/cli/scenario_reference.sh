@@ -21,6 +21,7 @@ done
 rm -f /tmp/keys_err.$$
 n=0
 for f in "$src"/examples/*.toml "$src"/examples/*/*.toml $(find "$src/tests/data" -name '*.toml' | sort); do
+  grep -q '^\[study\]' "$f" && continue  # study files: examples_check.sh
   n=$((n+1))
   out=$(BASTION_SCHEMA_STRICT=1 "$bin" check --probe-cycles 0 "$f" 2>&1)  # keys are read at build: no probe
   if printf '%s\n' "$out" | grep -q 'internal:'; then

@@ -121,5 +121,88 @@ side = { type = "box_culvert", near_side = "left" }
   EXPECT_THROW(box_culvert_from_params(p.table("side")), InputError);
 }
 
+// The culvert in its soil (seed 000: fully bonded, the culvert and the far soil FE): the soil
+// shares the concrete's outer-face nodes, fills the block less the opening and the SPH hole,
+// keeps element_size within the culvert's and the hole's extent and grows by at most `growth`
+// per element beyond them; the hole's faces point out of the soil into the hole.
+TEST(MeshCulvert, SoilAroundTheCulvertSharesItsNodesAndGradesOutward) {
+  BoxCulvertSpec s;
+  s.element_size = 0.1;
+  s.center = Vec<2>{{8.7, -3.7}};  // near wall outer face at x = 6 (h = 6 m), top slab 1 m deep
+  s.has_soil = true;
+  s.soil_lo = Vec<2>{{-12.0, -16.0}};
+  s.soil_hi = Vec<2>{{22.0, 0.0}};
+  s.soil_growth = 1.15;
+  s.soil_max_element_size = 1.0;
+  s.has_hole = true;
+  s.hole_lo = Vec<2>{{-4.0, -5.0}};
+  s.hole_hi = Vec<2>{{4.0, 0.0}};
+  const BoxCulvert bc = box_culvert(s);
+  const Mesh<2>& m = bc.mesh;
+  ASSERT_EQ(m.part_names.size(), 3u);
+  const int soil = static_cast<int>(std::find(m.part_names.begin(), m.part_names.end(), "soil") - m.part_names.begin());
+  ASSERT_LT(soil, 3);
+  EXPECT_EQ(find_inverted(m).first, -1);
+  std::vector<double> area(3, 0.0);
+  std::vector<std::set<int>> nodes(3);
+  double hmin_soil_near = 1e9, hmax_soil = 0.0;
+  for (const auto& b : m.blocks) {
+    if (b.type != ElementType::Quad4) continue;
+    for (size_t e = 0; e < b.size(); ++e) {
+      const int* c = b.connectivity.data() + 4 * e;
+      area[b.part] += quad_area(m, c);
+      for (int k = 0; k < 4; ++k) nodes[b.part].insert(c[k]);
+      const double w = std::abs(m.nodes[c[1]][0] - m.nodes[c[0]][0]);
+      if (b.part == soil) hmax_soil = std::max(hmax_soil, w);
+      if (b.part == soil && m.nodes[c[0]][0] > 4.0 && m.nodes[c[1]][0] < 6.0) hmin_soil_near = std::min(hmin_soil_near, w);
+    }
+  }
+  EXPECT_NEAR(area[0], 5.4 * 5.4 - 4.4 * 4.4, 1e-9);
+  EXPECT_NEAR(area[soil], 34.0 * 16.0 - 5.4 * 5.4 - 8.0 * 5.0, 1e-8);
+  // Bonded: every node of the culvert's outer faces is a soil node too, and no other concrete node is.
+  const auto& outer = m.node_sets.at("outer");
+  size_t shared = 0;
+  for (int n : nodes[0]) shared += nodes[soil].count(n);
+  EXPECT_EQ(shared, outer.size());
+  for (int n : outer) EXPECT_EQ(nodes[soil].count(n), 1u);
+  // Between the hole (x = 4) and the culvert (x = 6) the soil keeps the element size; the
+  // largest reaches max_element_size far away.
+  EXPECT_NEAR(hmin_soil_near, 0.1, 0.01);
+  EXPECT_LE(hmax_soil, 1.0 * 1.05);  // up to the rounding of the element count
+  EXPECT_GT(hmax_soil, 0.8);
+  // Neighbour sizes along the bottom row grow by at most the growth factor (and rounding) in
+  // the soil (inside the culvert's extent its own lines hold: the bar layers at 0.06 m).
+  std::vector<double> xs;
+  for (int n : m.node_sets.at("ymin")) xs.push_back(m.nodes[n][0]);
+  std::sort(xs.begin(), xs.end());
+  for (size_t i = 2; i < xs.size(); ++i)
+    if (xs[i] <= 6.0 + 1e-9 || xs[i - 2] >= 11.4 - 1e-9)
+      EXPECT_LE((xs[i] - xs[i - 1]) / (xs[i - 1] - xs[i - 2]), 1.15 * 1.05) << xs[i];
+  // The hole: its three faces in the soil, pointing into the hole; the ground above it is open.
+  double hole_len = 0.0;
+  for (const auto& f : m.face_sets.at("hole")) {
+    const Vec<2> n = face_area_normal<2>(m.nodes, f);
+    const Vec<2> mid = 0.5 * (m.nodes[f[0]] + m.nodes[f[1]]);
+    hole_len += norm(n);
+    if (std::abs(mid[0] + 4.0) < 1e-9) EXPECT_GT(n[0], 0.0);
+    else if (std::abs(mid[0] - 4.0) < 1e-9) EXPECT_LT(n[0], 0.0);
+    else { EXPECT_NEAR(mid[1], -5.0, 1e-9); EXPECT_GT(n[1], 0.0); }
+  }
+  EXPECT_NEAR(hole_len, 5.0 + 8.0 + 5.0, 1e-9);
+  for (const char* f : {"xmin", "xmax", "ymin", "ymax"}) EXPECT_FALSE(m.face_sets.at(f).empty()) << f;
+  for (size_t k = 0; k < 7; ++k) EXPECT_NEAR(norm(m.nodes[bc.gauge_nodes[k]] - bc.gauges[k].second), 0.0, 1e-12);
+  // Rebar still on concrete nodes after the cut renumbered them.
+  for (const auto& b : m.blocks)
+    if (b.type == ElementType::Truss2)
+      for (int n : b.connectivity) EXPECT_EQ(nodes[0].count(n), 1u);
+  // A hole over the culvert, or a culvert outside the soil, is refused.
+  BoxCulvertSpec bad = s;
+  bad.hole_hi = Vec<2>{{7.0, 0.0}};
+  EXPECT_THROW(box_culvert(bad), std::invalid_argument);
+  bad = s;
+  bad.soil_hi = Vec<2>{{10.0, 0.0}};
+  EXPECT_THROW(box_culvert(bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace bastion
