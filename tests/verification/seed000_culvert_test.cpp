@@ -1,0 +1,84 @@
+// Seed 000 culvert (examples/seed000/culvert.toml, d = 1 m, h = 6 m) through `bastion run` at a
+// coarse resolution: 100 mm soil particles (the charge keeps its 22.5 mm lattice: 80.04 kg/m),
+// 0.25 m concrete elements, 0.1 m soil elements, to the example's 40 ms. What the seed's study
+// shows, and this model must too (numbers against the seed: docs/validation.md):
+//   * the ground shock attenuates along the charge-culvert line: peak velocity falls from
+//     gauge 8 (1.5 m, SPH) through 9 (3 m, SPH) and 10 (4.5 m, FE) to 11 (5.5 m, FE), and
+//     arrives in that order (the SPH-FE tie passes it on);
+//   * the near side wall moves towards the opening, most at mid-height (within its middle
+//     half), and keeps a permanent part;
+//   * the culvert's peak horizontal stress is compressive, and the near wall is damaged more than
+//     the far wall;
+//   * the energy balance closes within 1e-3 of the charge's energy.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/harness.hpp"
+
+namespace {
+
+std::string run_capture(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int rc = pclose(p);
+  if (status) *status = WEXITSTATUS(rc);
+  return out;
+}
+
+TEST(Seed000Culvert, CoarseBaseCaseShockAttenuatesAndTheNearWallMovesMostAtMidHeight) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "bastion_seed000_culvert";
+  fs::remove_all(out);
+  int rc = -1;
+  const std::string log = run_capture(
+      std::string(BASTION_BINARY) + " run " + bastion::test::source_path("examples/seed000/culvert.toml") + " --out " +
+          out.string() +
+          " --quiet --threads 2 --set bodies[soil].spacing=0.1 --set parts[culvert].mesh.element_size=0.25"
+          " --set parts[culvert].mesh.soil.element_size=0.1 --set run.output_interval=0.02",
+      &rc);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream f(out / "summary.json");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const auto s = nlohmann::json::parse(ss.str());
+  EXPECT_EQ(s["termination"], "NORMAL");
+  const double energy_error = s["energy"]["relative_error"];
+  EXPECT_LT(std::abs(energy_error), 1e-3);
+
+  const auto& g = s["gauges"];
+  const char* line[] = {"g8_sph", "g9_sph", "g10_fe", "g11_fe"};
+  for (int k = 0; k < 4; ++k)
+    std::printf("%s: peak velocity %.3f m/s at %.2f ms\n", line[k], g[line[k]]["peak_velocity"]["value"].get<double>(),
+                1e3 * g[line[k]]["peak_velocity"]["time_s"].get<double>());
+  for (int k = 0; k + 1 < 4; ++k) {
+    EXPECT_GT(g[line[k]]["peak_velocity"]["value"].get<double>(), g[line[k + 1]]["peak_velocity"]["value"].get<double>()) << line[k];
+    EXPECT_LT(g[line[k]]["peak_velocity"]["time_s"].get<double>(), g[line[k + 1]]["peak_velocity"]["time_s"].get<double>())
+        << line[k];
+  }
+
+  const auto& c = s["culvert"];
+  const double peak = c["near_wall_displacement"]["peak_m"], height = c["near_wall_displacement"]["height_m"];
+  const double permanent = c["near_wall_displacement"]["permanent_m"], sxx = c["peak_horizontal_stress"]["value_Pa"];
+  std::printf("near wall: peak %.2f mm at y = %.2f m (t = %.1f ms), permanent %.2f mm; deflection %.2f mm; peak "
+              "sigma_xx %.1f MPa\n",
+              1e3 * peak, height, 1e3 * c["near_wall_displacement"]["time_s"].get<double>(), 1e3 * permanent,
+              1e3 * c["near_wall_deflection"]["peak_m"].get<double>(), sxx / 1e6);
+  EXPECT_GT(peak, 0.0);                        // towards the opening
+  EXPECT_LT(std::abs(height - (-3.7)), 1.1);   // the wall's middle half (mid-height y = -3.7 m)
+  EXPECT_GT(permanent, 0.5 * peak);            // plastic: most of it stays
+  EXPECT_LT(sxx, 0.0);
+  const double near = c["damaged_area"]["near_wall"]["above_half_m2"], far = c["damaged_area"]["far_wall"]["above_half_m2"];
+  EXPECT_GT(near, far);
+  fs::remove_all(out);
+}
+
+}  // namespace
