@@ -3,6 +3,9 @@
 //                contact potential) at 1.5x its spacing (about 6 300 particles)
 //   charge2d     the buried charge example (2D axisymmetric SPH sand + TNT in an FE buffer,
 //                tie, transmitting faces, gravity) at the test's 20 mm / 10 mm
+//   culvert2d    the seed 000 culvert example (plane strain: SPH sand + TNT, FE soil, RHT
+//                concrete, co-noded rebar, tie, transmitting faces, gravity) at its own resolution
+//                (16 188 particles, 22 034 elements)
 //   feimpact3d   a steel Taylor bar of 20 x 20 x 120 hexes on a rigid wall (quarter, 200 m/s)
 // Each reports points (particles + elements) x steps per second of wall time and per CPU second
 // (the machine may be shared: the CPU rate is the steadier one at one thread), and the split.
@@ -32,6 +35,12 @@ std::string charge_text() {
   bench::replace(s, "spacing = 0.01                 # m", "spacing = 0.02                 # m");
   bench::replace(s, "spacing = 0.005                # m", "spacing = 0.01                 # m");
   bench::replace(s, "end_time = 6.0e-3", "end_time = 1.0");
+  return s;
+}
+
+std::string culvert_text() {
+  std::string s = bench::read_example("seed000/culvert.toml");
+  bench::replace(s, "end_time = 0.04", "end_time = 1.0");
   return s;
 }
 
@@ -97,6 +106,7 @@ int main(int argc, char** argv) {
   const int steps = argc > 3 ? std::atoi(argv[3]) : 100;
   if (which == "all" || which == "forrestal3d") run_case<3>("forrestal3d", forrestal_text(), threads, steps);
   if (which == "all" || which == "charge2d") run_case<2>("charge2d", charge_text(), threads, steps);
+  if (which == "all" || which == "culvert2d") run_case<2>("culvert2d", culvert_text(), threads, steps);
   if (which == "all" || which == "feimpact3d") run_case<3>("feimpact3d", fe_impact_text(), threads, steps);
   return 0;
 }
