@@ -6,7 +6,7 @@
 namespace bastion {
 
 CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::vector<double>& dts, double end_time,
-                                 bool interaction_limited) {
+                                 bool interaction_limited, double dt_ceiling) {
   CycleEstimate e;
   const size_t n = std::min(times.size(), dts.size());
   if (n == 0) return e;
@@ -43,9 +43,19 @@ CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::ve
     e.held_min = true;
   }
   // cycles from t1 to end_time with dt = dt1 (t/t1)^p: (t1/dt1) int_1^X x^-p dx, X = end_time/t1.
-  const double p = e.exponent, X = end_time / t1;
+  // With a ceiling, dt grows only to it (at X_c = (ceiling / dt1)^(1/p)) and is held there.
+  const double p = e.exponent;
+  double X = end_time / t1, held = 0.0;
+  if (p > 0.0 && dt_ceiling > dt1 && std::isfinite(dt_ceiling)) {
+    const double Xc = std::pow(dt_ceiling / dt1, 1.0 / p);
+    if (Xc < X) {
+      held = (X - Xc) * dt1 / dt_ceiling;  // in units of t1 / dt1
+      X = Xc;
+      e.capped = true;
+    }
+  }
   const double rest = std::abs(p - 1.0) < 1e-9 ? std::log(X) : (std::pow(X, 1.0 - p) - 1.0) / (1.0 - p);
-  e.cycles += t1 / dt1 * rest;
+  e.cycles += t1 / dt1 * (rest + held);
   return e;
 }
 

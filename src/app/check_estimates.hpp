@@ -99,7 +99,13 @@ Probe probe_cycles(Model<D>& model, double points, long max_cycles = -1) {
   }
   p.cycles = static_cast<long>(times.size());
   p.time = sim.time;
-  p.estimate = extrapolate_cycles(times, dts, end, interaction);
+  // The solids' own step bounds the growth: FE elements and particles with strength do not
+  // speed up as a blast's gas expands (the gas's step is left to the fit).
+  StepLimit solid;
+  for (auto* b : sim.bodies())
+    if (b != sim.sph.get()) b->stable_dt(solid);
+  const double ceiling = std::min(solid.dt, sim.sph ? sim.sph->solid_stable_dt() : solid.dt);
+  p.estimate = extrapolate_cycles(times, dts, end, interaction, ceiling);
   if (times.empty()) p.estimate.cycles = end / sim.dt;
   if (sim.run.max_cycles > 0) p.estimate.cycles = std::min<double>(p.estimate.cycles, sim.run.max_cycles);
   return p;

@@ -260,6 +260,7 @@ int check_dim(const Params& root, const std::string& path, const std::vector<std
                "cycles to t = {:.3e} s, dt ~ t^{:.2f}{})\n",
                sim.run.end_time, cycles, sim.run.end_time / dt0, probe.cycles, probe.time, probe.estimate.exponent,
                probe.estimate.held_min ? ", an interaction set dt: the probe's late mean held"
+               : probe.estimate.capped ? ", held at the solids' step"
                                        : (probe.estimate.fitted ? "" : ", held"));
   if (!probe.stopped.empty()) fmt::print("warning: the probe stopped: {}\n", probe.stopped);
   const double T = sim.run.end_time, oi = sim.run.output_interval, hi = sim.run.history_interval;

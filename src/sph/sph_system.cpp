@@ -177,6 +177,18 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
 }
 
 template <int D>
+double SphSystem<D>::solid_stable_dt() const {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < p.n_real; ++i) {
+    if ((p.pt.status[i] & kEroded) || !strength_[p.material[i]]) continue;
+    const double c = p.pt.c[i];
+    const double denom = c + 1.2 * (opt_.alpha * c + opt_.beta * p.mu_max[i]);
+    if (denom > 0.0) best = std::min(best, opt_.cfl * p.h[i] / denom);
+  }
+  return best;
+}
+
+template <int D>
 EnergyReport SphSystem<D>::energy() const {
   EnergyReport e;
   for (size_t i = 0; i < p.n_real; ++i) {

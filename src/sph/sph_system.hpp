@@ -38,6 +38,10 @@ class SphSystem final : public Body<D> {
   void internal_forces(double time) override;
   void finish_forces(double dt) override;
   void stable_dt(StepLimit& limit) const override;
+  /// The stable step of the particles of materials with strength alone, s (infinity without
+  /// any): `bastion check`'s cycle estimate holds a blast's growing dt there, since solids do
+  /// not speed up as the gas expands.
+  double solid_stable_dt() const;
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;

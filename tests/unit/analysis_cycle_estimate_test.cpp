@@ -78,3 +78,26 @@ TEST(CycleEstimate, InteractionLimitedDtTakesTheLateMean) {
   EXPECT_NEAR(held.cycles, 40 + (1e-2 - t.back()) / mean, 1e-6);
   EXPECT_GT(held.cycles, free.cycles);  // the fitted growth would have predicted fewer
 }
+
+TEST(CycleEstimate, GrowthIsHeldAtTheSolidsStep) {
+  // dt = 1e-3 t^0.5 until it meets a ceiling of 2e-4 s (the solids' own step: t = 0.04 s), then
+  // constant: the exact count is the law's cycles to 0.04 s plus 0.96 / 2e-4 = 4 800.
+  std::vector<double> t, dt;
+  double time = 0.0, step = 1e-6;
+  long exact = 0;
+  while (time < 1.0) {
+    time += step;
+    ++exact;
+    step = std::min(2e-4, std::max(1e-6, 1e-3 * std::sqrt(time)));
+    if (time < 0.005) t.push_back(time), dt.push_back(step);
+  }
+  const CycleEstimate free_growth = extrapolate_cycles(t, dt, 1.0);
+  const CycleEstimate held = extrapolate_cycles(t, dt, 1.0, false, 2e-4);
+  std::printf("exact %ld cycles; free growth %.0f, held at the ceiling %.0f\n", exact, free_growth.cycles, held.cycles);
+  EXPECT_FALSE(free_growth.capped);
+  EXPECT_LT(free_growth.cycles / exact, 0.5);  // the unbounded law runs away from the run
+  EXPECT_TRUE(held.capped);
+  EXPECT_NEAR(held.cycles / exact, 1.0, 0.05);
+  // A ceiling above every step of the run changes nothing.
+  EXPECT_DOUBLE_EQ(extrapolate_cycles(t, dt, 1.0, false, 1.0).cycles, free_growth.cycles);
+}
