@@ -1,5 +1,8 @@
 #pragma once
 // Test helpers: load an example scenario, change a few keys, build and run it in-process.
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <string>
 
 #include "core/params.hpp"
@@ -9,6 +12,20 @@
 namespace bastion::test {
 
 inline std::string source_path(const std::string& rel) { return std::string(BASTION_SOURCE_DIR) + "/" + rel; }
+
+/// Run a shell command (the real `bastion` binary), return its stdout and stderr; *status gets
+/// its exit code.
+inline std::string run_capture(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int rc = pclose(p);
+  if (status) *status = WEXITSTATUS(rc);
+  return out;
+}
 
 inline Params load_example(const std::string& name) { return read_toml_params(source_path("examples/" + name)); }
 

@@ -13,17 +13,7 @@
 #include "support/harness.hpp"
 
 namespace {
-std::string run_capture(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int rc = pclose(p);
-  if (status) *status = WEXITSTATUS(rc);
-  return out;
-}
+using bastion::test::run_capture;
 
 size_t data_rows(const std::string& path) {
   std::ifstream f(path);

@@ -25,17 +25,7 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string run_capture(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int rc = pclose(p);
-  if (status) *status = WEXITSTATUS(rc);
-  return out;
-}
+using bastion::test::run_capture;
 
 std::string read(const std::string& path) {
   std::ifstream f(path);

@@ -11,6 +11,7 @@
 //     the far wall;
 //   * the energy balance closes within 1e-3 of the charge's energy.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -22,21 +23,12 @@
 
 namespace {
 
-std::string run_capture(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int rc = pclose(p);
-  if (status) *status = WEXITSTATUS(rc);
-  return out;
-}
+using bastion::test::run_capture;
 
 TEST(Seed000Culvert, CoarseBaseCaseShockAttenuatesAndTheNearWallMovesMostAtMidHeight) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / "bastion_seed000_culvert";
+  // Own folder per process: two suites (a clone's and a checkout's) may run at once.
+  const fs::path out = fs::temp_directory_path() / ("bastion_seed000_culvert_" + std::to_string(::getpid()));
   fs::remove_all(out);
   int rc = -1;
   const std::string log = run_capture(
