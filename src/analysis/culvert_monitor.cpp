@@ -4,12 +4,13 @@
 
 #include <set>
 
+#include "geometry/box_culvert.hpp"
 #include "solver/state_visitor.hpp"
 
 namespace bastion {
 
 CulvertMonitor::CulvertMonitor(const CulvertOutline& o, const FeBody<2>& fe, int part)
-    : outline_(o), part_(part), wall_(o.near_side) {
+    : outline_(o), wall_(o.near_side) {
   std::set<int> wall;
   for (size_t b = 0; b < fe.blocks.size(); ++b) {
     const FeBlock& blk = fe.blocks[b];
@@ -75,15 +76,13 @@ std::shared_ptr<CulvertMonitor> read_culvert(const Params& root, const FeBody<2>
     const Params& m = p->table("mesh");
     if (!m.has("type") || m.string("type") != "box_culvert")
       t.fail("part", fmt::format("part \"{}\" has no box_culvert mesh: the outline comes from one", part));
-    const double span = m.positive("span", 4.4), height = m.positive("height", 4.4);
-    std::vector<double> c{0.0, 0.0};
-    if (m.has("center")) c = m.numbers("center", 2);
+    const BoxCulvertSpec s = box_culvert_spec_from_params(m);  // the mesh's own reading and defaults
     CulvertOutline o;
-    o.x_lo = c[0] - 0.5 * span, o.x_hi = c[0] + 0.5 * span;
-    o.y_lo = c[1] - 0.5 * height, o.y_hi = c[1] + 0.5 * height;
-    o.wall = m.positive("wall", 0.5);
-    o.slab = m.positive("slab", 0.5);
-    o.near_side = m.choice("near_side", "xmin", {"xmin", "xmax"}) == "xmin" ? -1 : 1;
+    o.x_lo = s.center[0] - 0.5 * s.span, o.x_hi = s.center[0] + 0.5 * s.span;
+    o.y_lo = s.center[1] - 0.5 * s.height, o.y_hi = s.center[1] + 0.5 * s.height;
+    o.wall = s.wall;
+    o.slab = s.slab;
+    o.near_side = s.near_side;
     return std::make_shared<CulvertMonitor>(o, *fe, fe->part_index(part));
   }
   t.fail("part", fmt::format("found \"{}\", expected a [[parts]] name", part));

@@ -35,7 +35,6 @@ class CulvertMonitor {
 
  private:
   CulvertOutline outline_;
-  int part_;
   std::vector<int> wall_nodes_;       // the near side wall's nodes
   std::vector<Vec<2>> wall_x0_;       // their initial positions, m
   std::vector<std::pair<size_t, size_t>> elements_;  // (block, element) of the part's quads

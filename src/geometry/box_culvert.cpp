@@ -168,26 +168,21 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
     }
     return k;
   };
-  Mesh<2>::Block conc;
-  conc.type = ElementType::Quad4;
-  conc.part = m.part_index(s.concrete_part);
-  for (int j = jc0; j < jc1; ++j)
-    for (int i = ic0; i < ic1; ++i) {
-      if (!in_culvert(i, j)) continue;
-      for (int c : {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}) conc.connectivity.push_back(c);
-    }
-  m.blocks.push_back(std::move(conc));
-  if (s.has_soil) {  // every cell outside the culvert's outer faces (the hole is cut out below)
-    Mesh<2>::Block soil;
-    soil.type = ElementType::Quad4;
-    soil.part = m.part_index(s.soil_part);
-    for (int j = 0; j + 1 < ny; ++j)
-      for (int i = 0; i + 1 < nx; ++i) {
-        if (i >= ic0 && i < ic1 && j >= jc0 && j < jc1) continue;
-        for (int c : {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}) soil.connectivity.push_back(c);
-      }
-    m.blocks.push_back(std::move(soil));
-  }
+  // One quad block of the cells (i, j) in [i0, i1) x [j0, j1) that keep(i, j) takes.
+  auto quads = [&](const std::string& part, int i0, int i1, int j0, int j1, auto&& keep) {
+    Mesh<2>::Block b;
+    b.type = ElementType::Quad4;
+    b.part = m.part_index(part);
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i)
+        if (keep(i, j))
+          for (int c : {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}) b.connectivity.push_back(c);
+    m.blocks.push_back(std::move(b));
+  };
+  quads(s.concrete_part, ic0, ic1, jc0, jc1, in_culvert);
+  if (s.has_soil)  // every cell outside the culvert's outer faces (the hole is cut out below)
+    quads(s.soil_part, 0, nx - 1, 0, ny - 1,
+          [&](int i, int j) { return !(i >= ic0 && i < ic1 && j >= jc0 && j < jc1); });
 
   // Faces: outer boundary counter-clockwise (normal out of the concrete into the soil); the
   // opening's boundary clockwise (normal out of the concrete into the opening).
@@ -291,10 +286,7 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
   // With soil the culvert's outer faces are shared with soil quads: orienting them by the first
   // quad holding them could turn them into the concrete, so they keep their construction order.
   if (s.has_hole) {
-    const Vec<2> lo = s.hole_lo, hi = s.hole_hi;
-    const int conc_part = m.part_index(s.concrete_part);
-    for (const auto& b : m.blocks)  // the hole is checked against the culvert above; the opening stays empty
-      if (b.part == conc_part && b.type == ElementType::Quad4 && b.size() == 0) throw std::logic_error("box culvert: no concrete");
+    const Vec<2> lo = s.hole_lo, hi = s.hole_hi;  // checked against the culvert above: only soil goes
     const size_t gone = remove_elements<2>(
         m, [&](const Vec<2>& c) { return c[0] > lo[0] && c[0] < hi[0] && c[1] > lo[1] && c[1] < hi[1]; }, "hole");
     if (gone == 0) throw std::invalid_argument("the soil's hole holds no element centre: expected a hole larger than an element");
@@ -304,7 +296,7 @@ BoxCulvert box_culvert(const BoxCulvertSpec& s) {
   return out;
 }
 
-BoxCulvert box_culvert_from_params(const Params& t) {
+BoxCulvertSpec box_culvert_spec_from_params(const Params& t) {
   BoxCulvertSpec s;
   s.span = t.positive("span", s.span);
   s.height = t.positive("height", s.height);
@@ -349,18 +341,21 @@ BoxCulvert box_culvert_from_params(const Params& t) {
       s.hole_lo = Vec<2>{{c[0], c[1]}};
       s.hole_hi = Vec<2>{{d[0], d[1]}};
     }
-    try {
-      return box_culvert(s);
-    } catch (const std::invalid_argument& e) {
-      so.fail(std::string(e.what()).find("hole") != std::string::npos ? "hole" : "min", e.what());
-    }
   }
+  return s;
+}
+
+BoxCulvert box_culvert_from_params(const Params& t) {
+  const BoxCulvertSpec s = box_culvert_spec_from_params(t);
   const long cells = std::lround((s.span + 2 * s.wall) / s.element_size) * std::lround((s.height + 2 * s.slab) / s.element_size);
   if (cells > 50000000L) t.fail("element_size", fmt::format("about {} elements: expected at most 5e7", cells));
   try {
     return box_culvert(s);
-  } catch (const std::invalid_argument& e) {
-    t.fail(s.rebar ? "cover" : "element_size", e.what());
+  } catch (const std::invalid_argument& e) {  // the soil's messages name the soil
+    const std::string what = e.what();
+    if (s.has_soil && what.find("soil") != std::string::npos)
+      t.table("soil").fail(what.find("hole") != std::string::npos ? "hole" : "min", what);
+    t.fail(s.rebar ? "cover" : "element_size", what);
   }
 }
 

@@ -94,7 +94,10 @@ struct BoxCulvert {
 /// Throws std::invalid_argument when the bars do not fit (cover + d > thickness / 2).
 BoxCulvert box_culvert(const BoxCulvertSpec& spec);
 
-/// Read a `{ type = "box_culvert", ... }` table (keys above).
+/// Read a `{ type = "box_culvert", ... }` table (keys above) into a spec (no mesh built).
+BoxCulvertSpec box_culvert_spec_from_params(const Params& t);
+
+/// Read a `{ type = "box_culvert", ... }` table and build the mesh.
 BoxCulvert box_culvert_from_params(const Params& t);
 
 }  // namespace bastion

@@ -149,6 +149,13 @@ void SphSystem<D>::update_materials(double dt, double time) {
 // ---- time step, energy, checks -----------------------------------------------------------
 
 template <int D>
+double SphSystem<D>::sound_step(size_t i) const {
+  const double c = p.pt.c[i];
+  const double denom = c + 1.2 * (opt_.alpha * c + opt_.beta * p.mu_max[i]);
+  return denom > 0.0 ? opt_.cfl * p.h[i] / denom : std::numeric_limits<double>::infinity();
+}
+
+template <int D>
 void SphSystem<D>::stable_dt(StepLimit& limit) const {
   const size_t n = p.n_real;
   // Threads take contiguous blocks; each keeps its first smallest dt, and the blocks are then
@@ -163,9 +170,7 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
 #pragma omp for schedule(static) nowait
     for (size_t i = 0; i < n; ++i) {
       if (p.pt.status[i] & kEroded) continue;
-      const double c = p.pt.c[i];
-      const double denom = c + 1.2 * (opt_.alpha * c + opt_.beta * p.mu_max[i]);
-      double dt = denom > 0.0 ? opt_.cfl * p.h[i] / denom : std::numeric_limits<double>::infinity();
+      double dt = sound_step(i);
       const double amag = norm(p.a[i]);
       if (amag > 0.0) dt = std::min(dt, opt_.cfl * std::sqrt(p.h[i] / amag));
       if (dt < tbest) { tbest = dt; twho = i; }
@@ -181,9 +186,7 @@ double SphSystem<D>::solid_stable_dt() const {
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < p.n_real; ++i) {
     if ((p.pt.status[i] & kEroded) || !strength_[p.material[i]]) continue;
-    const double c = p.pt.c[i];
-    const double denom = c + 1.2 * (opt_.alpha * c + opt_.beta * p.mu_max[i]);
-    if (denom > 0.0) best = std::min(best, opt_.cfl * p.h[i] / denom);
+    best = std::min(best, sound_step(i));
   }
   return best;
 }

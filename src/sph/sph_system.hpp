@@ -42,6 +42,8 @@ class SphSystem final : public Body<D> {
   /// any): `bastion check`'s cycle estimate holds a blast's growing dt there, since solids do
   /// not speed up as the gas expands.
   double solid_stable_dt() const;
+  /// Particle i's step from its sound speed and viscosity (the CFL part of stable_dt), s.
+  double sound_step(size_t i) const;
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   void check_state(double time) const override;
