@@ -1,5 +1,7 @@
 #include "explosive/charge.hpp"
 
+#include "core/size_limit.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -161,8 +163,12 @@ ChargeCut<D> cut_charge(const ChargeSpec<D>& ch, std::vector<HostLattice<D>>& ho
                                  ch.name, ch.description));
   if (ch.spacing > 0.0) {
     cut.dx = ch.spacing;
-    cut.x = axisymmetric ? fill_lattice<D>(FromAxis<D>(*ch.shape, ch.spacing), ch.spacing, align, aligned)
-                         : fill_lattice<D>(*ch.shape, ch.spacing, align, aligned);
+    try {
+      cut.x = axisymmetric ? fill_lattice<D>(FromAxis<D>(*ch.shape, ch.spacing), ch.spacing, align, aligned)
+                           : fill_lattice<D>(*ch.shape, ch.spacing, align, aligned);
+    } catch (const LatticeTooLarge& e) {
+      t.fail("spacing", e.what());
+    }
     if (cut.x.empty())
       t.fail("spacing", fmt::format("charge \"{}\" ({}) holds no particle at spacing {} m: expected a smaller spacing",
                                     ch.name, ch.description, ch.spacing));
@@ -187,7 +193,9 @@ double inside_fraction(const ChargeSpec<D>& ch, double dx, const std::vector<std
   ch.shape->bounds(lo, hi);
   double vol = 1.0;
   for (int k = 0; k < D; ++k) vol *= std::max(hi[k] - lo[k], 1e-300);
-  const double fine = std::max(0.25 * dx, std::pow(vol / 1e6, 1.0 / D));
+  // At most 1e6 samples (fewer where the model size limit is lower, as in the fuzz targets).
+  const double samples = std::min(1e6, 0.5 * static_cast<double>(model_size_limit()));
+  const double fine = std::max(0.25 * dx, std::pow(vol / samples, 1.0 / D));
   const auto pts = fill_lattice<D>(*ch.shape, fine);
   double all = 0.0, in = 0.0;
   for (const auto& x : pts) {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/size_limit.hpp"
 #include "geometry/mesh_tools.hpp"
 
 namespace bastion {
@@ -348,7 +349,9 @@ BoxCulvertSpec box_culvert_spec_from_params(const Params& t) {
 BoxCulvert box_culvert_from_params(const Params& t) {
   const BoxCulvertSpec s = box_culvert_spec_from_params(t);
   const long cells = std::lround((s.span + 2 * s.wall) / s.element_size) * std::lround((s.height + 2 * s.slab) / s.element_size);
-  if (cells > 50000000L) t.fail("element_size", fmt::format("about {} elements: expected at most 5e7", cells));
+  const double most = std::min(5e7, static_cast<double>(model_size_limit()));
+  if (static_cast<double>(cells) > most)
+    t.fail("element_size", fmt::format("about {} elements: expected at most {:.3g}", cells, most));
   try {
     return box_culvert(s);
   } catch (const std::invalid_argument& e) {  // the soil's messages name the soil

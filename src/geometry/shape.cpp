@@ -1,6 +1,7 @@
 #include "geometry/shape.hpp"
 
 #include "core/params_vec.hpp"
+#include "core/size_limit.hpp"
 
 #include <fmt/format.h>
 
@@ -122,6 +123,7 @@ std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx, const std::ar
   shape.bounds(lo, hi);
   std::array<long, D> n{};
   size_t total = 1;
+  double cells = 1.0;  // counted in floating point first: an absurd spacing must not overflow
   for (int k = 0; k < D; ++k) {
     if (align && aligned && (*aligned)[k]) {
       // Grow the bounds outward to whole cells from the alignment coordinate.
@@ -129,9 +131,15 @@ std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx, const std::ar
       lo[k] = a + std::floor((lo[k] - a) / dx + 1e-9) * dx;
       hi[k] = a + std::ceil((hi[k] - a) / dx - 1e-9) * dx;
     }
-    n[k] = std::max(1L, static_cast<long>(std::floor((hi[k] - lo[k]) / dx + 1e-9)));
-    total *= static_cast<size_t>(n[k]);
+    const double nk = std::max(1.0, std::floor((hi[k] - lo[k]) / dx + 1e-9));
+    cells *= nk;
+    n[k] = nk < 1e18 ? static_cast<long>(nk) : 0;
   }
+  if (!(cells <= static_cast<double>(model_size_limit())))
+    throw LatticeTooLarge(fmt::format("spacing {} m over the {} gives about {:.3g} lattice cells: more than the model "
+                                      "size limit of {:.3g} (a spacing too small by a factor?)",
+                                      dx, shape.describe(), cells, static_cast<double>(model_size_limit())));
+  for (int k = 0; k < D; ++k) total *= static_cast<size_t>(n[k]);
   std::vector<Vec<D>> pts;
   std::array<long, D> idx{};
   for (size_t c = 0; c < total; ++c) {

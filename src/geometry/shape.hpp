@@ -4,6 +4,7 @@
 // axisymmetric runs) and a "sphere" is a disc; in 1D every shape is an interval.
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ std::unique_ptr<Shape<D>> make_shape(const Params& t);
 /// lattice is centred in the shape's bounds, except along the axes where `align` holds a
 /// coordinate: there a cell face lies on it (a mirror plane then sits half a spacing from the
 /// nearest row, as its ghosts need).
+/// fill_lattice's error when the lattice would pass model_size_limit() (core/size_limit.hpp);
+/// the caller names the key (the spacing) it came from.
+struct LatticeTooLarge : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 template <int D>
 std::vector<Vec<D>> fill_lattice(const Shape<D>& shape, double dx, const std::array<double, D>* align = nullptr,
                                  const std::array<bool, D>* aligned = nullptr);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/size_limit.hpp"
 #include "geometry/mesh_tools.hpp"
 
 namespace bastion {
@@ -127,7 +128,9 @@ std::vector<double> axis_coordinates(double lo, double hi, const AxisGrading& g)
     const double a = breaks[i], b = breaks[i + 1];
     const double sa = s(a), sb = s(b);
     const long n = std::max(1L, std::lround(sb - sa));
-    if (n > 100000000L) throw std::invalid_argument(fmt::format("more than 1e8 elements along [{}, {}]", a, b));
+    if (static_cast<double>(n) + static_cast<double>(x.size()) > static_cast<double>(model_size_limit()))
+      throw std::invalid_argument(fmt::format("more than {:.3g} elements along [{}, {}] (the model size limit)",
+                                              static_cast<double>(model_size_limit()), a, b));
     for (long j = 1; j < n; ++j) x.push_back(sinv(sa + (sb - sa) * static_cast<double>(j) / n));
     x.push_back(b);
   }
@@ -143,6 +146,10 @@ Mesh<D> structured_mesh(const std::array<std::vector<double>, D>& coords, const 
     if (coords[k].size() < 2) throw std::invalid_argument("a structured mesh needs at least two nodes per axis");
     nn[k] = static_cast<int>(coords[k].size());
   }
+  const double elements = static_cast<double>(nn[0] - 1) * (D > 1 ? nn[1] - 1 : 1) * (D > 2 ? nn[2] - 1 : 1);
+  if (elements > static_cast<double>(model_size_limit()))
+    throw std::invalid_argument(fmt::format("{:.3g} elements: more than the model size limit of {:.3g}", elements,
+                                            static_cast<double>(model_size_limit())));
   auto id = [&](int i, int j, int k) { return i + nn[0] * (j + nn[1] * k); };
   m.nodes.resize(static_cast<size_t>(nn[0]) * nn[1] * nn[2]);
   for (int k = 0; k < nn[2]; ++k)
@@ -330,7 +337,15 @@ Mesh<D> structured_mesh_from_params(const Params& t, const std::string& default_
       return structured_mesh<D>(spec);
     } catch (const std::invalid_argument& e) {
       const std::string what = e.what();
-      t.fail(spec.has_hole && what.find("hole") != std::string::npos ? "hole" : "type", what);
+      // Too many elements: the key that set the element count.
+      std::string key = "type";
+      if (what.find("model size limit") != std::string::npos) {
+        for (const char* k : {"size", "cells", "min_size", "x", "y", "z"})
+          if (t.has(k)) { key = k; break; }
+      } else if (spec.has_hole && what.find("hole") != std::string::npos) {
+        key = "hole";
+      }
+      t.fail(key, what);
     }
   }
 }

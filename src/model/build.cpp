@@ -176,7 +176,11 @@ Model<D> build_model(const Params& scenario) {
     const double dx = b.positive("spacing");
     auto shape = make_shape<D>(b.table("shape"));
     Pending pb;
-    pb.x = fill_lattice<D>(*shape, dx, &align, &aligned);
+    try {
+      pb.x = fill_lattice<D>(*shape, dx, &align, &aligned);
+    } catch (const LatticeTooLarge& e) {
+      b.fail("spacing", e.what());
+    }
     if (hdr.axisymmetric) {
       for (const auto& x : pb.x)
         if (x[0] <= 0.0) b.fail("shape", "an axisymmetric body must lie at x = r > 0");

@@ -282,7 +282,7 @@ void add_fe_keys(std::vector<KeyDecl>& d) {
        "factor on the curve values"},
       {"boundaries.velocity", "value", "number", "m/s", "(none)", "",
        "constant velocity (instead of curve)"},
-      {"boundaries.wall", "axis", "choice", "", "(required)", "x | y",
+      {"boundaries.wall", "axis", "choice", "", "(required)", "x | y | z",
        "normal axis of the wall"},
       {"boundaries.wall", "position", "number", "m", "(required)", "",
        "position of the wall along axis"},

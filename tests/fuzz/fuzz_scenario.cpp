@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/size_limit.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 
@@ -20,6 +21,13 @@ void check(const bastion::Params& root) {
   model.sim->initialize();
 }
 }  // namespace
+
+// Models of at most 20 000 points (a lattice, a mesh): the examples at their spacings are larger,
+// and the fuzzer reaches them through mutated spacings; 10^6 executions stay within hours.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  bastion::set_model_size_limit(20000);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
