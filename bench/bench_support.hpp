@@ -22,6 +22,35 @@ inline std::string read_example(const std::string& name) {
   return ss.str();
 }
 
+/// The elastic steel block of sph_bench and scaling_bench: a unit square or cube of von Mises
+/// steel at 5 m/s against a wall at x = 1 m (strength, artificial stress, corrected gradients).
+/// skin: the Verlet skin as a fraction of the support (negative: the default).
+inline std::string block_scenario(int dim, double spacing, double skin = -1.0) {
+  const std::string lo = dim == 2 ? "[0.0, 0.0]" : "[0.0, 0.0, 0.0]";
+  const std::string hi = dim == 2 ? "[1.0, 1.0]" : "[1.0, 1.0, 1.0]";
+  const std::string v = dim == 2 ? "[5.0, 0.0]" : "[5.0, 0.0, 0.0]";
+  const std::string sph = skin >= 0.0 ? fmt::format("[sph]\nneighbor_skin = {}\n", skin) : "";
+  return fmt::format(R"(
+[run]
+dimension = {}
+end_time = 1.0
+{}[materials.steel]
+density = 7850.0
+eos = {{ type = "linear", bulk_modulus = 1.6e11 }}
+strength = {{ type = "von_mises", shear_modulus = 8.0e10, yield_stress = 3.5e8 }}
+[[bodies]]
+name = "block"
+material = "steel"
+spacing = {}
+velocity = {}
+shape = {{ type = "box", min = {}, max = {} }}
+[[boundaries]]
+type = "wall"
+axis = "x"
+position = 1.0
+)", dim, sph, spacing, v, lo, hi);
+}
+
 /// Replace the first occurrence of `from` (which must be there) by `to`.
 inline void replace(std::string& s, const std::string& from, const std::string& to) {
   const auto k = s.find(from);
@@ -53,6 +82,15 @@ inline std::string split(const StepTimes& t) {
                      "interactions {:.0f}%, finish+dt {:.0f}%",
                      100 * t.kick_drift / T, 100 * t.prepare / T, 100 * t.rates / T, 100 * t.materials / T,
                      100 * t.forces / T, 100 * t.interactions / T, 100 * t.finish / T);
+}
+
+/// The same split in milliseconds per step (compares thread counts stage by stage).
+inline std::string split_ms(const StepTimes& t) {
+  const double s = t.steps > 0 ? 1e3 / t.steps : 0.0;
+  return fmt::format("ms/step: kick/drift {:.2f}, prepare {:.2f}, rates {:.2f}, materials {:.2f}, forces {:.2f}, "
+                     "interactions {:.2f}, finish+dt {:.2f}",
+                     s * t.kick_drift, s * t.prepare, s * t.rates, s * t.materials, s * t.forces, s * t.interactions,
+                     s * t.finish);
 }
 
 }  // namespace bastion::bench

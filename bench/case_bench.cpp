@@ -6,6 +6,8 @@
 //   culvert2d    the seed 000 culvert example (plane strain: SPH sand + TNT, FE soil, RHT
 //                concrete, co-noded rebar, tie, transmitting faces, gravity) at its own resolution
 //                (16 188 particles, 22 034 elements)
+//   block2d      sph_bench's elastic-plastic steel block (about 1e5 particles, a wall), 2D
+//   block3d      the same in 3D (about 1e5 particles)
 //   feimpact3d   a steel Taylor bar of 20 x 20 x 120 hexes on a rigid wall (quarter, 200 m/s)
 // Each reports points (particles + elements) x steps per second of wall time and per CPU second
 // (the machine may be shared: the CPU rate is the steadier one at one thread), and the split.
@@ -95,6 +97,7 @@ void run_case(const char* name, const std::string& text, int threads, int steps)
   fmt::print("{:12s} threads {} points {:7d} steps {:4d}: {:6.3f} M point-steps/s wall, {:6.3f} M per CPU s "
              "(cpu/wall {:.2f}); {}\n",
              name, threads, points, steps, 1e-6 * ps / wall, 1e-6 * ps / cpu, cpu / wall, bench::split(t));
+  fmt::print("{:12s} {}\n", "", bench::split_ms(t));
   std::fflush(stdout);
 }
 
@@ -107,6 +110,8 @@ int main(int argc, char** argv) {
   if (which == "all" || which == "forrestal3d") run_case<3>("forrestal3d", forrestal_text(), threads, steps);
   if (which == "all" || which == "charge2d") run_case<2>("charge2d", charge_text(), threads, steps);
   if (which == "all" || which == "culvert2d") run_case<2>("culvert2d", culvert_text(), threads, steps);
+  if (which == "all" || which == "block2d") run_case<2>("block2d", bench::block_scenario(2, 1.0 / 316), threads, steps);
+  if (which == "all" || which == "block3d") run_case<3>("block3d", bench::block_scenario(3, 1.0 / 46), threads, steps);
   if (which == "all" || which == "feimpact3d") run_case<3>("feimpact3d", fe_impact_text(), threads, steps);
   return 0;
 }

@@ -21,31 +21,6 @@ using namespace bastion;
 
 namespace {
 
-std::string block(int dim, double spacing) {
-  const std::string lo = dim == 2 ? "[0.0, 0.0]" : "[0.0, 0.0, 0.0]";
-  const std::string hi = dim == 2 ? "[1.0, 1.0]" : "[1.0, 1.0, 1.0]";
-  const std::string v = dim == 2 ? "[5.0, 0.0]" : "[5.0, 0.0, 0.0]";
-  return fmt::format(R"(
-[run]
-dimension = {}
-end_time = 1.0
-[materials.steel]
-density = 7850.0
-eos = {{ type = "linear", bulk_modulus = 1.6e11 }}
-strength = {{ type = "von_mises", shear_modulus = 8.0e10, yield_stress = 3.5e8 }}
-[[bodies]]
-name = "block"
-material = "steel"
-spacing = {}
-velocity = {}
-shape = {{ type = "box", min = {}, max = {} }}
-[[boundaries]]
-type = "wall"
-axis = "x"
-position = 1.0
-)", dim, spacing, v, lo, hi);
-}
-
 struct Result {
   double n = 0, wall = 0, cpu = 0, rss = 0, peak = 0;
 };
@@ -55,7 +30,7 @@ Result measure(double n_target, int steps) {
   Result r;
   const double rss0 = bench::resident_bytes();
   const double spacing = std::pow(n_target, -1.0 / D);
-  Model<D> model = build_model<D>(parse_toml_params(block(D, spacing), "scaling.toml"));
+  Model<D> model = build_model<D>(parse_toml_params(bench::block_scenario(D, spacing), "scaling.toml"));
   auto& sim = *model.sim;
   sim.initialize();
   for (int k = 0; k < 2; ++k) sim.step();
