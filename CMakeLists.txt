@@ -55,6 +55,14 @@ add_library(bastion_lib STATIC ${BASTION_SOURCES})
 target_include_directories(bastion_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bastion_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
   nlohmann_json::nlohmann_json Eigen3::Eigen)
+if(BASTION_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # The numerical kernels keep edge coverage but not libFuzzer's comparison tracing: their loop
+  # bounds guide no mutation, and tracing every pair-loop compare took half of each fuzz
+  # execution (perf: __sanitizer_cov_trace_cmp8 and const_cmp8, 45 %).
+  set(BASTION_KERNEL_SOURCES ${BASTION_SOURCES})
+  list(FILTER BASTION_KERNEL_SOURCES INCLUDE REGEX "src/(sph|neighbors|fem|materials|coupling)/")
+  set_source_files_properties(${BASTION_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+endif()
 
 if(BASTION_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   foreach(target fuzz_scenario fuzz_gmsh fuzz_checkpoint)

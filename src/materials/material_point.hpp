@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 // The state of one material point: an SPH particle or an FE integration point. Every material
 // model reads and writes this struct and nothing else, so SPH and FE share one update.
 // The particle and element stores keep these fields as separate arrays (structure of arrays)
@@ -45,6 +46,9 @@ struct StepInput {
   double dt = 0.0;  // s
   /// Characteristic length (SPH h or element size), m: needed by regularised failure models.
   double length = 0.0;
+  /// The pressure a tensile failure criterion compares with its limit, Pa: NaN, the point's
+  /// own; an SPH particle's kernel-averaged neighbourhood pressure with sph.tension_average.
+  double p_tension = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace bastion

@@ -75,6 +75,7 @@ SphOptions read_sph(const Params* s, bool axisymmetric, double cfl) {
   o.alpha_min = s->number_in("viscosity_linear_min", o.alpha_min, 0.0, 10.0);
   o.switch_decay = s->number_in("viscosity_switch_decay", o.switch_decay, 1e-3, 10.0);
   o.density_diffusion = s->number_in("density_diffusion", o.density_diffusion, 0.0, 1.0);
+  o.tension_average = s->boolean("tension_average", o.tension_average);
   o.art_stress = s->number_in("artificial_stress", o.art_stress, 0.0, 1.0);
   o.art_stress_n = s->number_in("artificial_stress_exponent", o.art_stress_n, 1.0, 10.0);
   o.h_factor = s->number_in("h_factor", o.h_factor, 0.8, 3.0);

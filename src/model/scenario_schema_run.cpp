@@ -100,6 +100,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "symmetric momentum form: p_i/rho_i^2 + p_j/rho_j^2 (rho_squared) or (p_i + p_j)/(rho_i rho_j)"},
       {"sph", "density_diffusion", "number", "-", "0", "[0, 1]",
        "delta-SPH density diffusion delta (Molteni-Colagrossi) on bodies with strength; damps particle-scale pressure noise"},
+      {"sph", "tension_average", "boolean", "", "false", "",
+       "tensile failure (RHT hydro) reads the kernel-averaged pressure of same-material neighbours, not the particle's own"},
       {"sph", "neighbor_skin", "number", "-", "0.15", "[0, 1]",
        "neighbour list skin as a fraction of the support radius"},
       {"sph", "viscosity_linear", "number", "-", "1", "[0, 10]",

@@ -25,6 +25,11 @@ struct SphOptions {
   /// materials with strength (same-material pairs): d rho_i/dt += delta h c lap(rho)_i. It damps
   /// the particle-scale density (pressure) noise that the viscosity switch leaves undamped.
   double density_diffusion = 0.0;
+  /// Tensile failure read from the kernel average of the pressure over the particle's
+  /// same-material neighbours (Shepard-normalised, the pressures at the step's start), not from
+  /// its own: a non-local criterion, so particle-scale pressure noise does not fail concrete ahead
+  /// of a penetrator (docs/validation.md, issue 10). Materials read it as StepInput::p_tension.
+  bool tension_average = false;
   double art_stress = 0.3;    // Monaghan (2000) artificial stress epsilon, strength materials only
   double art_stress_n = 4.0;  // exponent n of f_ij = W(r)/W(dp)
   double h_factor = 1.3;      // h0 = h_factor * particle spacing

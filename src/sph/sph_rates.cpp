@@ -152,6 +152,32 @@ void SphSystem<D>::density_diffusion_rates() {
 }
 
 template <int D>
+void SphSystem<D>::tension_pressure_average() {
+  // p_i = sum_j V_j p_j W_ij / sum_j V_j W_ij over i itself and its same-material partners in
+  // the pair cache (h_ij as the rates), with the pressures the step began with. The mean of a
+  // smooth field is kept to second order; a particle-scale (checkerboard) mode is averaged out.
+  const size_t n = p.n_real;
+  p_tension_.assign(n, 0.0);
+  const uint32_t* const offs = nlist_.offsets().data();
+  const RatesPacked* const pk = rpk_.data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (size_t i = 0; i < n; ++i) {
+    const int mat = p.material[i];
+    const double w0 = pk[i].vol * kernel_.value(0.0, p.h[i]);
+    double num = w0 * p.pt.p[i], den = w0;
+    for (uint32_t k = 0; k < pair_n_[i]; ++k) {
+      const uint32_t j = pair_j_[offs[i] + k];
+      const size_t src = j < n ? j : p.ghost_source[j];
+      if (p.material[src] != mat) continue;
+      const double w = pk[j].vol * kernel_.value(norm(pk[i].x - pk[j].x), 0.5 * (p.h[i] + p.h[j]));
+      num += w * p.pt.p[j];
+      den += w;
+    }
+    p_tension_[i] = num / den;
+  }
+}
+
+template <int D>
 double SphSystem<D>::stress_power(size_t i) const {
   if (p.pt.status[i] & kEroded) return 0.0;
   Sym3 sg = p.pt.s[i];
@@ -191,7 +217,8 @@ void SphSystem<D>::fill_pair_cache() {
 #define BASTION_SPH_RATES(D)                                        \
   template void SphSystem<D>::rates(double);                         \
   template double SphSystem<D>::stress_power(size_t) const;          \
-  template void SphSystem<D>::fill_pair_cache();
+  template void SphSystem<D>::fill_pair_cache();                     \
+  template void SphSystem<D>::tension_pressure_average();
 BASTION_SPH_RATES(1)
 BASTION_SPH_RATES(2)
 BASTION_SPH_RATES(3)

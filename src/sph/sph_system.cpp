@@ -133,10 +133,13 @@ void SphSystem<D>::finish_forces(double dt) {
 template <int D>
 void SphSystem<D>::update_materials(double dt, double time) {
   const size_t n = p.n_real;
+  const bool averaged = opt_.tension_average && dt > 0.0;
+  if (averaged) tension_pressure_average();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
     PointState st = p.pt.gather(i);
-    const StepInput in{p.L[i], dt, p.h[i]};
+    StepInput in{p.L[i], dt, p.h[i]};
+    if (averaged) in.p_tension = p_tension_[i];
     if (dt > 0.0) materials_[p.material[i]]->update(st, in);
     else materials_[p.material[i]]->evaluate_eos(st);
     p.pt.scatter(i, st);

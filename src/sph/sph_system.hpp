@@ -96,12 +96,15 @@ class SphSystem final : public Body<D> {
   std::vector<uint8_t> switch_on_; // per material: the viscosity switch acts (sph/viscosity_switch.hpp)
   std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
   std::vector<double> rho_diff_;   // per real particle: density diffusion rate, kg/m3/s (delta-SPH)
+  std::vector<double> p_tension_;  // per real particle: kernel-averaged pressure, Pa (sph.tension_average)
   bool any_art_stress_ = false;
   size_t rebuilds_since_sort_ = 0;
   std::vector<uint8_t> carried_;  // set_carried()
 
   /// rho_diff_ from this step's pair cache (delta-SPH; empty when off).
   void density_diffusion_rates();
+  /// p_tension_ from this step's pair cache and the pressures at the step's start.
+  void tension_pressure_average();
   /// Fill pair_j_, pair_f_, pair_n_ from the current x and h (what rates() does on the way).
   void fill_pair_cache();
   // Per-step pair cache, aligned with the neighbour list's CSR slices: for query point i, the

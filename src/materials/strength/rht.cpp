@@ -210,7 +210,9 @@ void RhtStrength::update(PointState& st, const StepInput& in) const {
         else tension_fails = true;
       }
     } else {
-      tension_fails = st.p < -ft_d;
+      // The point's own pressure, or its neighbourhood's (StepInput::p_tension, non-local).
+      const double p_crit = std::isnan(in.p_tension) ? st.p : in.p_tension;
+      tension_fails = p_crit < -ft_d;
     }
   }
   if (tension_fails) {

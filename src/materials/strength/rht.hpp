@@ -66,6 +66,9 @@
 // Hydro tensile failure (AUTODYN "Hydro (Pmin)"): when p < -(1 - D) F_rt ft the point fails in
 //   tension: D = 1, s = 0, p = 0, status kFailedTension; afterwards it carries no tension
 //   (p = max(p, 0)) and only the residual strength. (The (1 - D) scaling is ours.)
+//   With sph.tension_average the test reads the kernel average of the pressure around an SPH
+//   particle (StepInput::p_tension) instead of its own: particle-scale pressure noise then
+//   fails nothing (the crack-softening branch, G_f > 0, stays local).
 // Principal tensile failure (tensile_failure = "principal", a Rankine cut-off in the spirit of
 //   AUTODYN's principal-stress tensile failure for brittle materials, without its crack
 //   softening): after the return, sigma = s - p I is split into principal values; any above
