@@ -109,7 +109,8 @@ int run_dim(const Params& root, const RunArgs& args) {
         aside.clear();
       }
     }
-    Progress progress(sim.run.end_time, args.quiet);
+    Progress progress(sim.time, sim.cycle, sim.run.end_time, args.quiet);
+    double err = sim.energy_error();  // the latest history row's, shown on the progress line
     const double eps_t = 1e-12 * sim.run.end_time;
     bool hist_now = true, fields_now = true;  // this state's rows / fields are written
     while (sim.time < sim.run.end_time - eps_t) {
@@ -147,7 +148,7 @@ int run_dim(const Params& root, const RunArgs& args) {
         while (loop.next_field <= sim.time + eps_t)
           loop.next_field += sim.run.output_interval > 0 ? sim.run.output_interval : sim.run.end_time;
       }
-      const double err = hist_due ? sim.energy_error() : 0.0;
+      if (hist_due) err = sim.energy_error();
       if (hist_due && !loop.warned && std::abs(err) > sim.run.energy_warning) {
         listing.line(fmt::format("\nwarning: relative energy error {:.3e} exceeds {:.3e} at t = {:.6e} s", err,
                                  sim.run.energy_warning, sim.time));
