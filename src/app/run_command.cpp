@@ -34,10 +34,8 @@ template <int D>
 int run_dim(const Params& root, const RunArgs& args) {
   Model<D> model = build_model<D>(root);  // all input errors surface here, before any output
   auto& sim = *model.sim;
-  // The scenario as run: its file and its --set overrides (a restart with other overrides is
-  // another scenario).
-  uint64_t hash = file_hash(args.scenario);
-  for (const auto& s : args.sets) hash = fnv1a64(fmt::format("{:016x}|{}", hash, s));
+  // The scenario as run: its values with the --set overrides (io/checkpoint.hpp scenario_hash).
+  const uint64_t hash = scenario_hash(root);
   const bool resuming = !args.restart.empty();
   LoopState loop = initial_loop(sim.run);
   // A restart reads and checks the whole checkpoint and loads the model's state before the

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <type_traits>
+#include <variant>
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -41,10 +43,67 @@ uint64_t fnv1a64(std::string_view bytes, uint64_t h) {
   return h;
 }
 
-uint64_t file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return fnv1a64(s);
+namespace {
+
+// A canonical text of a table: "key=<kind>value;" in key order, numbers in hexadecimal floating
+// point (exact), sub-tables in braces. `skip`: a key of this table left out.
+void canonical(const Params& t, std::string& out, const std::string& skip = "");
+
+void canonical_value(const Params::Value& value, std::string& out) {
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, double>) out += fmt::format("d{:a}", v);
+        else if constexpr (std::is_same_v<T, std::string>) out += fmt::format("s{}:{}", v.size(), v);
+        else if constexpr (std::is_same_v<T, bool>) out += v ? "b1" : "b0";
+        else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          out += "v[";
+          for (double x : v) out += fmt::format("{:a},", x);
+          out += "]";
+        } else if constexpr (std::is_same_v<T, std::shared_ptr<Params>>) {
+          out += "t{";
+          canonical(*v, out);
+          out += "}";
+        } else if constexpr (std::is_same_v<T, std::vector<std::shared_ptr<Params>>>) {
+          out += "a[";
+          for (const auto& p : v) { out += "{"; canonical(*p, out); out += "}"; }
+          out += "]";
+        } else if constexpr (std::is_same_v<T, std::vector<std::vector<double>>>) {
+          out += "m[";
+          for (const auto& row : v) { out += "["; for (double x : row) out += fmt::format("{:a},", x); out += "]"; }
+          out += "]";
+        } else {  // std::vector<std::string>
+          out += "w[";
+          for (const auto& x : v) out += fmt::format("{}:{},", x.size(), x);
+          out += "]";
+        }
+      },
+      value);
+}
+
+void canonical(const Params& t, std::string& out, const std::string& skip) {
+  for (const std::string& key : t.keys()) {
+    if (key == skip) continue;
+    out += key + "=";
+    const Params::Value& v = *t.peek(key);
+    const auto* sub = std::get_if<std::shared_ptr<Params>>(&v);
+    if (t.path().empty() && key == "run" && sub) {  // [run] without end_time
+      out += "t{";
+      canonical(**sub, out, "end_time");
+      out += "}";
+    } else {
+      canonical_value(v, out);
+    }
+    out += ";";
+  }
+}
+
+}  // namespace
+
+uint64_t scenario_hash(const Params& root) {
+  std::string text;
+  canonical(root, text);
+  return fnv1a64(text);
 }
 
 void CheckpointWriter::record(std::string_view name, size_t elem_size, size_t count,

@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/params.hpp"
 #include "solver/state_visitor.hpp"
 
 namespace bastion {
@@ -31,8 +32,11 @@ inline constexpr uint32_t kCheckpointVersion = 2;  // 2: tie bindings and gauge 
 
 /// FNV-1a 64-bit hash (checksums, scenario identity).
 uint64_t fnv1a64(std::string_view bytes, uint64_t h = 0xcbf29ce484222325ULL);
-/// Hash of a file's bytes (the scenario identity a checkpoint carries).
-uint64_t file_hash(const std::string& path);
+/// The scenario identity a checkpoint carries: a hash of the scenario's values as read (every
+/// key and value of every table, the --set overrides applied), not of the file's bytes, so an
+/// edited comment or layout still restarts. run.end_time is left out: a restart may run on to a
+/// later end (as LS-DYNA's and AUTODYN's restarts may change the termination time).
+uint64_t scenario_hash(const Params& root);
 
 /// Collects records in memory (StateVisitor that saves).
 class CheckpointWriter final : public StateVisitor {

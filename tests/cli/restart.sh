@@ -8,8 +8,10 @@
 #  - SIGTERM (SIGINT) stops a run cleanly: exit 143 (130), ERROR TERMINATION naming the signal,
 #    a checkpoint, the last output; its restart also ends bit for bit as the run straight through;
 #  - a numerical failure leaves the state at the stop in checkpoint_error.bcp;
-#  - a truncated, corrupt or foreign file, or a checkpoint of another scenario, is refused with a
-#    clear message and exit 2, and the output folder is left byte for byte as it was.
+#  - a truncated, corrupt or foreign file, or a checkpoint of another scenario (a value changed),
+#    is refused with a clear message and exit 2, and the output folder is left byte for byte as
+#    it was; a scenario edited only in its comments restarts (bit for bit), and one with a later
+#    end_time restarts and runs on to it.
 set -u
 bin=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -86,7 +88,7 @@ cp "$ck" "$tmp/corrupt.bcp"
 byte=$(od -An -tu1 -j $((size / 2)) -N1 "$ck" | tr -d ' ')
 printf "\\$(printf '%03o' $((255 - byte)))" | dd of="$tmp/corrupt.bcp" bs=1 seek=$((size / 2)) conv=notrunc status=none
 cmp -s "$ck" "$tmp/corrupt.bcp" && bad "the corrupt copy is the same as the file"
-sed 's/^end_time = 1.2e-4/end_time = 1.3e-4/' "$scen" > "$tmp/other.toml"
+sed 's/^cfl = 0.3/cfl = 0.25/' "$scen" > "$tmp/other.toml"
 refuse() {  # SCENARIO CHECKPOINT EXPECTED-TEXT LABEL
   local before; before=$(snapshot "$out")
   "$bin" run "$1" --out "$out" --restart "$2" --quiet > "$tmp/refuse.out" 2>&1
@@ -121,6 +123,24 @@ struct.pack_into("<Q", b, 40 + n, h)
 open(sys.argv[2], "wb").write(b)
 PY
 refuse "$scen" "$tmp/bad_index.bcp" "checkpoint refused: neighbour index out of range" "well-formed checkpoint with an index past the particles"
+
+# The scenario's values are its identity, not its bytes: a comment added restarts, bit for bit.
+{ echo "# a comment added after the run"; cat "$scen"; } > "$tmp/commented.toml"
+cp -r "$tmp/straight1" "$tmp/commented"
+if ! "$bin" run "$tmp/commented.toml" --out "$tmp/commented" --threads 1 --restart "$tmp/killed1.bcp" --quiet > "$tmp/r.out" 2>&1; then
+  bad "restart of the commented scenario"; cat "$tmp/r.out"
+elif same "$tmp/straight1" "$tmp/commented"; then ok "a scenario edited in its comments restarts, bit for bit"
+else bad "the commented scenario's restart differs from the straight run"; fi
+# A later end_time: the finished run goes on from its last checkpoint to the new end.
+sed 's/^end_time = 1.2e-4/end_time = 1.5e-4/' "$scen" > "$tmp/longer.toml"
+cp -r "$tmp/straight1" "$tmp/longer"
+"$bin" run "$tmp/longer.toml" --out "$tmp/longer" --threads 1 --restart "$ck" --quiet > "$tmp/r.out" 2>&1
+rc=$?
+last=$(tail -1 "$tmp/longer/glstat.csv" | cut -d, -f1)
+if [ $rc -eq 0 ] && grep -q "NORMAL TERMINATION" "$tmp/longer/listing.txt" &&
+    python3 -c "import sys; sys.exit(0 if abs(float('$last') - 1.5e-4) < 1e-12 else 1)"; then
+  ok "a later end_time: the restart ran on to t = $last s"
+else bad "later end_time: exit $rc, last glstat time $last"; cat "$tmp/r.out"; fi
 
 # A numerical stop (the unstable elastic bar of unstable_run.sh) writes checkpoint_error.bcp.
 sed -e 's/velocity = \[10.0\]/velocity = [800.0]/' -e 's/^cfl = 0.3/cfl = 0.3\nmin_time_step = 5.0e-8/' \
