@@ -10,14 +10,29 @@ bin=$1; src=$2
 probe=()
 [ -n "${BASTION_CHECK_PROBE_CYCLES:-}" ] && probe=(--probe-cycles "$BASTION_CHECK_PROBE_CYCLES")
 fail=0; n=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# Examples that start from another example's end state ([run] start_from, whose run takes an
+# hour): checked from a short coarse run of the scenario that makes that state.
+declare -A PRODUCER=([seed001/explosion-case-a.toml]="seed001/dam-head.toml --set bodies[dam].spacing=0.75 --set run.end_time=2e-5")
 for f in "$src"/examples/*.toml "$src"/examples/*/*.toml; do
   n=$((n+1))
+  rel=${f#"$src"/examples/}
+  from=()
+  if [ -n "${PRODUCER[$rel]:-}" ]; then
+    read -r -a cmd <<< "${PRODUCER[$rel]}"
+    if ! "$bin" run "$src/examples/${cmd[0]}" "${cmd[@]:1}" --out "$tmp/from" --quiet > "$tmp/from.log" 2>&1; then
+      echo "FAIL $rel: the run that makes its start state failed: $(tail -3 "$tmp/from.log")"; fail=$((fail+1)); continue
+    fi
+    from=(--set "run.start_from=$tmp/from/checkpoint.bcp")
+  elif grep -q '^start_from' "$f"; then
+    echo "FAIL $rel: starts from another run's state, but no PRODUCER here makes it"; fail=$((fail+1)); continue
+  fi
   if grep -q '^\[study\]' "$f"; then  # a study file: every case reads and builds
     if out=$("$bin" study --check "$f" 2>&1); then echo "ok   ${f#"$src"/examples/}: $(echo "$out" | head -1)"
     else echo "FAIL ${f#"$src"/examples/}: $out"; fail=$((fail+1)); fi
     continue
   fi
-  if out=$("$bin" check "${probe[@]}" "$f" 2>&1) && est=$("$bin" estimate "$f" 2>&1); then
+  if out=$("$bin" check "${probe[@]}" "${from[@]}" "$f" 2>&1) && est=$("$bin" estimate "${from[@]}" "$f" 2>&1); then
     echo "ok   ${f#"$src"/examples/}: $(echo "$out" | grep 'initial stable time step' | head -1)"
     # The examples are plausible: no material or output-size warning (app/material_echo.hpp).
     if echo "$out" | grep -q '^warning'; then
