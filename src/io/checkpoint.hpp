@@ -28,7 +28,7 @@
 
 namespace bastion {
 
-inline constexpr uint32_t kCheckpointVersion = 2;  // 2: tie bindings and gauge measures without padding
+inline constexpr uint32_t kCheckpointVersion = 3;  // 2: tie bindings and gauge measures without padding; 3: scenario_hash of the values
 
 /// FNV-1a 64-bit hash (checksums, scenario identity).
 uint64_t fnv1a64(std::string_view bytes, uint64_t h = 0xcbf29ce484222325ULL);
