@@ -153,8 +153,10 @@ CheckpointFile parse_checkpoint(std::string s, const std::string& path, int dime
     refuse(path, "not a Bastion checkpoint (no BASTION-CKPT header)");
   if (s.size() < kHeader) refuse(path, fmt::format("truncated: {} bytes, the header alone is {}", s.size(), kHeader));
   const auto version = get<uint32_t>(s, 16);
-  if (version != kCheckpointVersion)
-    refuse(path, fmt::format("format version {}, this bastion reads version {}", version, kCheckpointVersion));
+  // Version 2 has the same records; only its scenario hash was of the file's bytes, so it serves
+  // start_from (no hash) but not a restart, which checks the hash.
+  if (version != kCheckpointVersion && version != 2)
+    refuse(path, fmt::format("format version {}, this bastion reads versions 2 and {}", version, kCheckpointVersion));
   CheckpointFile f;
   f.path = path;
   f.dimension = static_cast<int>(get<uint32_t>(s, 20));
@@ -168,6 +170,10 @@ CheckpointFile parse_checkpoint(std::string s, const std::string& path, int dime
   if (sum != get<uint64_t>(s, kHeader + len)) refuse(path, "corrupt: the checksum does not match the contents");
   if (f.dimension != dimension)
     refuse(path, fmt::format("written by a {}D run, the scenario is {}D", f.dimension, dimension));
+  if (expected_hash != 0 && version == 2)
+    refuse(path, fmt::format("format version 2, whose scenario identity was the file's bytes: a restart cannot check it "
+                             "against {}; use [run] start_from = \"{}\" in a scenario to go on from it",
+                             scenario, path));
   if (expected_hash != 0 && f.scenario_hash != expected_hash)
     refuse(path, fmt::format("written by a different scenario than {} (scenario hash {:016x}, the file's {:016x}); "
                              "to start a changed scenario from it use [run] start_from",

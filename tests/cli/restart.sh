@@ -124,6 +124,23 @@ open(sys.argv[2], "wb").write(b)
 PY
 refuse "$scen" "$tmp/bad_index.bcp" "checkpoint refused: neighbour index out of range" "well-formed checkpoint with an index past the particles"
 
+# Older formats: version 2 (the same records, a hash of the file's bytes) is refused for a
+# restart with a pointer to start_from; version 1 is refused outright.
+for v in 2 1; do
+  python3 - "$ck" "$tmp/v$v.bcp" $v <<'PY'
+import struct, sys
+b = bytearray(open(sys.argv[1], "rb").read())
+struct.pack_into("<I", b, 16, int(sys.argv[3]))
+n = struct.unpack_from("<Q", b, 32)[0]
+h = 0xcbf29ce484222325
+for x in b[:40 + n]: h = ((h ^ x) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+struct.pack_into("<Q", b, 40 + n, h)
+open(sys.argv[2], "wb").write(b)
+PY
+done
+refuse "$scen" "$tmp/v2.bcp" "format version 2, whose scenario identity was the file's bytes" "version-2 checkpoint for a restart"
+refuse "$scen" "$tmp/v1.bcp" "format version 1, this bastion reads versions 2 and 3" "version-1 checkpoint"
+
 # The scenario's values are its identity, not its bytes: a comment added restarts, bit for bit.
 { echo "# a comment added after the run"; cat "$scen"; } > "$tmp/commented.toml"
 cp -r "$tmp/straight1" "$tmp/commented"
