@@ -104,10 +104,9 @@ Mesh<D> ogive_mesh(const OgiveSpec& g) {
     spacing = section_spacing(D, a, n_base) * (1.0 + 1e-9);
   }
   if (g.shank_length <= 0.0) n_shank = 0;
-  if (static_cast<double>(n_nose + n_shank) * std::pow(2.0 * n_base + 1.0, D - 1) >
-      std::min(5e7, static_cast<double>(model_size_limit())))
-    throw std::invalid_argument(fmt::format("ogive: more than {:.3g} nodes; use a larger size",
-                                            std::min(5e7, static_cast<double>(model_size_limit()))));
+  const double most_nodes = std::min(5e7, static_cast<double>(model_size_limit()));
+  if (static_cast<double>(n_nose + n_shank) * std::pow(2.0 * n_base + 1.0, D - 1) > most_nodes)
+    throw std::invalid_argument(fmt::format("ogive: more than {:.3g} nodes; use a larger size", most_nodes));
   const std::vector<double> st = stations(g, n_nose, n_shank);
   const int K = static_cast<int>(st.size()) - 1;  // layers
   // Coarsest level per layer (surface spacing within `spacing` at the layer's wider end).

@@ -133,20 +133,15 @@ void SphSystem<D>::density_diffusion_rates() {
   if (!(opt_.density_diffusion > 0.0)) return;
   const size_t n = p.n_real;
   rho_diff_.assign(n, 0.0);
-  const uint32_t* const offs = nlist_.offsets().data();
   const RatesPacked* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
-    const int mat = p.material[i];
-    if (!active_[i] || !strength_[mat]) continue;
+    if (!active_[i] || !strength_[p.material[i]]) continue;
     const double rhoi = p.pt.rho[i], hi = p.h[i], ci = p.pt.c[i];
     double acc = 0.0;
-    for (uint32_t k = 0; k < pair_n_[i]; ++k) {
-      const uint32_t j = pair_j_[offs[i] + k];
-      const size_t src = j < n ? j : p.ghost_source[j];
-      if (p.material[src] != mat) continue;
-      acc += 0.25 * (hi + p.h[j]) * (ci + p.pt.c[j]) * (p.pt.rho[j] - rhoi) * (-pair_f_[offs[i] + k]) * pk[j].vol;
-    }
+    for_same_material_pairs(i, [&](uint32_t j, double f) {
+      acc += 0.25 * (hi + p.h[j]) * (ci + p.pt.c[j]) * (p.pt.rho[j] - rhoi) * (-f) * pk[j].vol;
+    });
     rho_diff_[i] = 2.0 * opt_.density_diffusion * acc;
   }
 }
@@ -158,21 +153,16 @@ void SphSystem<D>::tension_pressure_average() {
   // smooth field is kept to second order; a particle-scale (checkerboard) mode is averaged out.
   const size_t n = p.n_real;
   p_tension_.assign(n, 0.0);
-  const uint32_t* const offs = nlist_.offsets().data();
   const RatesPacked* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
-    const int mat = p.material[i];
     const double w0 = pk[i].vol * kernel_.value(0.0, p.h[i]);
     double num = w0 * p.pt.p[i], den = w0;
-    for (uint32_t k = 0; k < pair_n_[i]; ++k) {
-      const uint32_t j = pair_j_[offs[i] + k];
-      const size_t src = j < n ? j : p.ghost_source[j];
-      if (p.material[src] != mat) continue;
+    for_same_material_pairs(i, [&](uint32_t j, double) {
       const double w = pk[j].vol * kernel_.value(norm(pk[i].x - pk[j].x), 0.5 * (p.h[i] + p.h[j]));
       num += w * p.pt.p[j];
       den += w;
-    }
+    });
     p_tension_[i] = num / den;
   }
 }

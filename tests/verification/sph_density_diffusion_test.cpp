@@ -13,6 +13,7 @@
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 #include "sph/sph_system.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
@@ -45,24 +46,9 @@ name = "b"
 material = "other"
 spacing = {dp}
 shape = {{ type = "box", min = [0.0, 0.1], max = [{lx}, 0.2] }}
-[[boundaries]]
-type = "symmetry"
-axis = "x"
-position = 0.0
-[[boundaries]]
-type = "symmetry"
-axis = "x"
-position = {lx}
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.0
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.2
-)",
-                                       fmt::arg("d", delta), fmt::arg("dp", kDp), fmt::arg("lx", kLx));
+{planes})",
+                                       fmt::arg("d", delta), fmt::arg("dp", kDp), fmt::arg("lx", kLx),
+                                       fmt::arg("planes", test::mirror_box_2d(kLx, 0.2)));
   return build_model<2>(parse_toml_params(text, "diffusion.toml"));
 }
 

@@ -15,6 +15,7 @@
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 #include "sph/sph_system.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
@@ -42,24 +43,9 @@ name = "block"
 material = "concrete"
 spacing = {dp}
 shape = {{ type = "box", min = [0.0, 0.0], max = [{l}, {l}] }}
-[[boundaries]]
-type = "symmetry"
-axis = "x"
-position = 0.0
-[[boundaries]]
-type = "symmetry"
-axis = "x"
-position = {l}
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = 0.0
-[[boundaries]]
-type = "symmetry"
-axis = "y"
-position = {l}
-)",
-                                       fmt::arg("avg", average), fmt::arg("dp", kDp), fmt::arg("l", kL));
+{planes})",
+                                       fmt::arg("avg", average), fmt::arg("dp", kDp), fmt::arg("l", kL),
+                                       fmt::arg("planes", test::mirror_box_2d(kL, kL)));
   Model<2> model = build_model<2>(parse_toml_params(text, "tension_average.toml"));
   auto& sim = *model.sim;
   sim.initialize();
