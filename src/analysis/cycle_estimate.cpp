@@ -5,6 +5,10 @@
 
 namespace bastion {
 
+namespace {
+constexpr double kInteractionShare = 0.5;  // an interaction's mean dt at least this share of the solids' step
+}  // namespace
+
 CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::vector<double>& dts, double end_time,
                                  bool interaction_limited, double dt_ceiling) {
   CycleEstimate e;
@@ -38,6 +42,11 @@ CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::ve
     while (first > 0 && times[first - 1] >= 0.5 * t1) --first;
     const double t0 = first > 0 ? times[first - 1] : 0.0;
     dt1 = (t1 - t0) / static_cast<double>(n - first);
+    // ... but not below half the solids' step: a penetrator's contact sets dt only while it
+    // presses on a particle (seed001/dam-head, the run's mean dt over the solids' step at the
+    // probe's end: 0.53, 0.56, 0.63 at 0.15, 0.3, 0.6 m), and a coarse probe can end in the
+    // deepest dip (0.6 m: the probe's late mean was a third of the run's).
+    if (std::isfinite(dt_ceiling)) dt1 = std::max(dt1, kInteractionShare * dt_ceiling);
     e.exponent = 0.0;
     e.fitted = false;
     e.held_min = true;
@@ -46,10 +55,11 @@ CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::ve
   // With a ceiling, dt grows only to it (at X_c = (ceiling / dt1)^(1/p)) and is held there.
   const double p = e.exponent;
   double X = end_time / t1, held = 0.0;
-  if (p > 0.0 && dt_ceiling > dt1 && std::isfinite(dt_ceiling)) {
-    const double Xc = std::pow(dt_ceiling / dt1, 1.0 / p);
+  const double cap = std::max(dt_ceiling, dt1);  // a ceiling at or below dt1: no growth
+  if (p > 0.0 && std::isfinite(cap)) {
+    const double Xc = std::pow(cap / dt1, 1.0 / p);
     if (Xc < X) {
-      held = (X - Xc) * dt1 / dt_ceiling;  // in units of t1 / dt1
+      held = (X - Xc) * dt1 / cap;  // in units of t1 / dt1
       X = Xc;
       e.capped = true;
     }

@@ -104,7 +104,20 @@ Probe probe_cycles(Model<D>& model, double points, long max_cycles = -1) {
   StepLimit solid;
   for (auto* b : sim.bodies())
     if (b != sim.sph.get()) b->stable_dt(solid);
-  const double ceiling = std::min(solid.dt, sim.sph ? sim.sph->solid_stable_dt() : solid.dt);
+  double ceiling = std::min(solid.dt, sim.sph ? sim.sph->solid_stable_dt() : solid.dt);
+  // A soil whose compaction EOS stiffens many-fold (dry sand: 17x) compacts beside a charge,
+  // and its wave speed then sets dt: its step at the probe's end is no ceiling, so no growth is
+  // extrapolated (seed000/culvert: the probe ended at 6.7e-5 s on the products' growing dt; the
+  // sand took dt over at 1.1e-4 s and held it at 1.0e-6 s to the end: the growth gave half the
+  // cycles).
+  constexpr double kStiffening = 2.0;
+  if (sim.sph && !dts.empty())
+    for (size_t i = 0; i < sim.sph->p.n_real; ++i)
+      if (!(sim.sph->p.pt.status[i] & kEroded) &&
+          sim.sph->materials()[sim.sph->p.material[i]]->eos().compaction_stiffening() > kStiffening) {
+        ceiling = std::min(ceiling, dts.back());
+        break;
+      }
   p.estimate = extrapolate_cycles(times, dts, end, interaction, ceiling);
   if (times.empty()) p.estimate.cycles = end / sim.dt;
   if (sim.run.max_cycles > 0) p.estimate.cycles = std::min<double>(p.estimate.cycles, sim.run.max_cycles);

@@ -25,6 +25,9 @@ class Eos {
   virtual double energy_for_pressure(double rho, double p0) const;
   /// Set initial history (alpha0, ...). Called once per point.
   virtual void init(PointState& st) const {}
+  /// The largest bulk sound speed the EOS reaches once compacted over the one at rest (a dry
+  /// sand's compaction EOS: 17); 1 for an EOS whose stiffness at rest bounds the time step.
+  virtual double compaction_stiffening() const { return 1.0; }
 };
 
 /// Deviatoric stress update: objective (Jaumann) elastic trial, then return to the yield surface.

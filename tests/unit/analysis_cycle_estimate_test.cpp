@@ -101,3 +101,40 @@ TEST(CycleEstimate, GrowthIsHeldAtTheSolidsStep) {
   // A ceiling above every step of the run changes nothing.
   EXPECT_DOUBLE_EQ(extrapolate_cycles(t, dt, 1.0, false, 1.0).cycles, free_growth.cycles);
 }
+
+TEST(CycleEstimate, ACeilingAtTheProbesStepHoldsItThere) {
+  // A growing dt (dt ~ t^0.5) with the ceiling at the probe's last step (a compacting soil's,
+  // app/check_estimates.hpp): no growth, the rest at that step.
+  std::vector<double> t, dt;
+  double time = 0.0;
+  for (int k = 1; k <= 40; ++k) {
+    const double step = 1e-6 * std::sqrt(static_cast<double>(k));
+    time += step;
+    t.push_back(time);
+    dt.push_back(step);
+  }
+  const CycleEstimate e = extrapolate_cycles(t, dt, 1e-2, false, dt.back());
+  EXPECT_GT(e.exponent, 0.3);
+  EXPECT_TRUE(e.capped);
+  EXPECT_NEAR(e.cycles, 40 + (1e-2 - t.back()) / dt.back(), 1e-6);
+}
+
+TEST(CycleEstimate, AnInteractionsStepIsAtLeastHalfTheSolidsStep) {
+  // A contact's dt dipping to a tenth of the solids' 1e-5 s step through the probe (a coarse
+  // penetrator pressing on one particle): the rest at half the solids' step, not at the dip.
+  std::vector<double> t, dt;
+  double time = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    time += 1e-6;
+    t.push_back(time);
+    dt.push_back(1e-6);
+  }
+  const CycleEstimate dip = extrapolate_cycles(t, dt, 1e-2, true);
+  EXPECT_NEAR(dip.cycles, 40 + (1e-2 - t.back()) / 1e-6, 1e-6);
+  const CycleEstimate floored = extrapolate_cycles(t, dt, 1e-2, true, 1e-5);
+  EXPECT_TRUE(floored.held_min);
+  EXPECT_NEAR(floored.cycles, 40 + (1e-2 - t.back()) / 5e-6, 1e-6);
+  // A late mean above half the solids' step is kept.
+  const CycleEstimate kept = extrapolate_cycles(t, dt, 1e-2, true, 1.5e-6);
+  EXPECT_NEAR(kept.cycles, dip.cycles, 1e-6);
+}

@@ -54,6 +54,12 @@ class CompactionEos final : public Eos {
     if (st.extra0 < rho0_) st.extra0 = rho0_;
     if (st.rho > st.extra0) st.extra0 = st.rho;
   }
+  double compaction_stiffening() const override {
+    double c_max = 0.0;
+    for (double c : cu_.y) c_max = c > c_max ? c : c_max;
+    const double c0 = cu_(rho0_);
+    return c0 > 0.0 ? c_max / c0 : std::numeric_limits<double>::infinity();
+  }
   const Table1D& loading() const { return load_; }
   const Table1D& unloading_sound_speed() const { return cu_; }
 
