@@ -15,6 +15,8 @@ Material::Material(std::string name, std::unique_ptr<Eos> eos, std::unique_ptr<S
 
 void Material::evaluate_eos(PointState& st) const {
   const double c2 = eos_->evaluate(st);
+  if (st.status & kEroded) st.p = 0.0;
+  else if ((st.status & kFailedTension) && st.p < 0.0) st.p = 0.0;
   const double g = strength_ ? strength_->shear_modulus(st) : 0.0;
   st.c = std::sqrt(std::max(c2, 0.0) + 4.0 * g / (3.0 * st.rho));
 }

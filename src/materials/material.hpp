@@ -67,7 +67,11 @@ class Material {
   /// 4 the longitudinal sound speed sqrt(c_bulk^2 + 4G/(3 rho)) goes to st.c.
   /// Eroded points keep zero stress.
   void update(PointState& st, const StepInput& in) const;
-  /// Pressure and sound speed only (no deviatoric change): initial state and output.
+  /// Pressure and sound speed only (no deviatoric change): initial state and output. The
+  /// pressure is the one the point's failure state allows, as update() leaves it: none on an
+  /// eroded point, no tension on a point failed in tension (a state carried by [run]
+  /// start_from: debris of a penetration at -10 GPa from the bare EOS threw 2.6 MJ of kinetic
+  /// energy into the first step of seed001/explosion-case-a).
   void evaluate_eos(PointState& st) const;
   /// Initial history fields; then p and c from the EOS.
   void init(PointState& st) const;

@@ -118,6 +118,32 @@ TEST(MaterialsFailure, TensionCutoffFailsAndThenCarriesNoTension) {
   EXPECT_EQ(von_mises(st.s), 0.0);
 }
 
+TEST(MaterialsFailure, TheStateAtRestKeepsAPointsFailure) {
+  // evaluate_eos (a model's first state, a state carried by [run] start_from) gives the pressure
+  // the failure state allows: a point failed in tension at 60 % of its density gets no tension
+  // (the bare EOS: -20 MPa here; penetration debris at -10 GPa), an eroded one no pressure.
+  const auto mat = make({{"density", 1700.0}, {"eos.type", S("linear")}, {"eos.bulk_modulus", 50e6},
+                         {"strength.type", S("elastic")}, {"strength.shear_modulus", 30e6},
+                         {"failure.type", S("tension_cutoff")}, {"failure.tension_limit", 1e3}});
+  PointState st;
+  st.rho = 1700;
+  mat->init(st);
+  st.rho = 0.6 * 1700;
+  mat->evaluate_eos(st);
+  EXPECT_NEAR(st.p, 50e6 * (0.6 - 1.0), 1.0);  // intact: the linear EOS's tension, K mu
+  const double c_intact = st.c;
+  st.status = kFailedTension;
+  mat->evaluate_eos(st);
+  EXPECT_EQ(st.p, 0.0);
+  EXPECT_EQ(st.c, c_intact);  // the sound speed (the time step) is the EOS's
+  st.rho = 1.1 * 1700;        // in compression a failed point carries pressure
+  mat->evaluate_eos(st);
+  EXPECT_GT(st.p, 0.0);
+  st.status = kEroded;
+  mat->evaluate_eos(st);
+  EXPECT_EQ(st.p, 0.0);
+}
+
 TEST(MaterialsFailure, ErosionCriteria) {
   // plastic strain
   {
