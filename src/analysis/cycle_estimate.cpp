@@ -18,17 +18,22 @@ CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::ve
   double dt1 = dts[n - 1];
   e.cycles = static_cast<double>(n);
   if (t1 >= end_time || dt1 <= 0.0) return e;
-  // Least squares of ln dt on ln t over the samples of the probe's second half.
+  // Least squares of ln dt on ln t over the samples of the probe's second half, from its
+  // smallest dt on: a step that fell and then grows (a detonation's, then its products'
+  // expansion) is extrapolated with the growth (seed001/explosion-case-b).
+  size_t k_min = n - 1;
+  for (size_t k = 0; k < n; ++k)
+    if (times[k] >= 0.5 * t1 && dts[k] < dts[k_min]) k_min = k;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int m = 0;
   for (size_t k = 0; k < n; ++k) {
-    if (times[k] < 0.5 * t1 || times[k] <= 0.0 || dts[k] <= 0.0) continue;
+    if (times[k] < 0.5 * t1 || k < k_min || times[k] <= 0.0 || dts[k] <= 0.0) continue;
     const double x = std::log(times[k]), y = std::log(dts[k]);
     sx += x, sy += y, sxx += x * x, sxy += x * y;
     ++m;
   }
   const double t_first = [&] {
-    for (size_t k = 0; k < n; ++k)
+    for (size_t k = k_min; k < n; ++k)
       if (times[k] >= 0.5 * t1 && times[k] > 0.0) return times[k];
     return t1;
   }();

@@ -72,7 +72,8 @@ struct Probe {
 };
 
 /// Steps the (checked, thrown-away) model to 5 % of end_time, at most kProbeWork point-cycles
-/// (a few seconds; at least 5 cycles, at most 400), and extrapolates the rest of the run.
+/// (a few seconds; at least 5 cycles, at most 400; up to 4x that while a blast's step stalls
+/// far below the solids'), and extrapolates the rest of the run.
 /// max_cycles >= 0 (`check --probe-cycles N`) caps the probe instead; 0 runs none, and the
 /// estimate is end_time / initial dt.
 template <int D>
@@ -87,24 +88,44 @@ Probe probe_cycles(Model<D>& model, double points, long max_cycles = -1) {
   // A contact or tie set dt (body -1; so does [run] max_time_step, "dt_max", which is not one).
   auto by_interaction = [&] { return sim.limit.body < 0 && sim.limit.what != "dt_max"; };
   bool interaction = by_interaction();
+  // The solids' own step bounds the growth: FE elements and particles with strength do not
+  // speed up as a blast's gas expands (the gas's step is left to the fit).
+  auto solids_step = [&] {
+    StepLimit solid;
+    for (auto* b : sim.bodies())
+      if (b != sim.sph.get()) b->stable_dt(solid);
+    return std::min(solid.dt, sim.sph ? sim.sph->solid_stable_dt() : solid.dt);
+  };
+  // dt grew by half over the probe's second half: the growth is the fit's, not a dip's end.
+  auto growing = [&] {
+    size_t k = 0;
+    while (k + 1 < times.size() && times[k] < 0.5 * times.back()) ++k;
+    return !dts.empty() && dts.back() > 1.5 * dts[k];
+  };
+  auto step = [&] {
+    sim.step();
+    times.push_back(sim.time);
+    dts.push_back(sim.dt);
+    interaction |= by_interaction();
+  };
   try {
-    while (sim.time < 0.05 * end && static_cast<long>(times.size()) < limit) {
-      sim.step();
-      times.push_back(sim.time);
-      dts.push_back(sim.dt);
-      interaction |= by_interaction();
-    }
+    while (sim.time < 0.05 * end && static_cast<long>(times.size()) < limit) step();
+    // A probe that ends while a blast's step still falls or stalls far below the solids' step
+    // (the detonation running through the charge) cannot see the products' expansion that
+    // follows: it goes on, up to 4x its work, until the step grows over its second half
+    // (seed001/explosion-case-b: 55 cycles to 2.2e-4 s, dt falling to 3.7e-6 s, held there:
+    // 2.7x the run's cycles, whose dt rose to the concrete's 1.04e-5 s by 2 ms).
+    const long extended = 4 * limit;
+    if (max_cycles < 0 && !interaction)
+      while (sim.time < 0.05 * end && static_cast<long>(times.size()) < extended && !growing() &&
+             sim.dt < 0.5 * solids_step())
+        step();
   } catch (const NumericalError& e) {
     p.stopped = e.what();
   }
   p.cycles = static_cast<long>(times.size());
   p.time = sim.time;
-  // The solids' own step bounds the growth: FE elements and particles with strength do not
-  // speed up as a blast's gas expands (the gas's step is left to the fit).
-  StepLimit solid;
-  for (auto* b : sim.bodies())
-    if (b != sim.sph.get()) b->stable_dt(solid);
-  double ceiling = std::min(solid.dt, sim.sph ? sim.sph->solid_stable_dt() : solid.dt);
+  double ceiling = solids_step();
   // A soil whose compaction EOS stiffens many-fold (dry sand: 17x) compacts beside a charge,
   // and its wave speed then sets dt: its step at the probe's end is no ceiling, so no growth is
   // extrapolated (seed000/culvert: the probe ended at 6.7e-5 s on the products' growing dt; the

@@ -138,3 +138,20 @@ TEST(CycleEstimate, AnInteractionsStepIsAtLeastHalfTheSolidsStep) {
   const CycleEstimate kept = extrapolate_cycles(t, dt, 1e-2, true, 1.5e-6);
   EXPECT_NEAR(kept.cycles, dip.cycles, 1e-6);
 }
+
+TEST(CycleEstimate, AStepThatFellAndGrowsIsFittedFromItsDip) {
+  // dt falls linearly to a third (a detonation running through the charge), then grows as
+  // t^0.6 from the dip on (the products expanding): the fit starts at the dip, so the growth is
+  // extrapolated, not averaged with the fall (the whole second half fits 0.29).
+  std::vector<double> t, dt;
+  double time = 0.0, step = 3e-6;
+  while (time < 2e-4) {
+    time += step;
+    t.push_back(time);
+    step = time < 1.2e-4 ? 3e-6 * (1.0 - time / 1.8e-4) : 1e-6 * std::pow(time / 1.2e-4, 0.6);
+    dt.push_back(step);
+  }
+  const CycleEstimate e = extrapolate_cycles(t, dt, 1e-2);
+  EXPECT_TRUE(e.fitted);
+  EXPECT_NEAR(e.exponent, 0.6, 1e-3);
+}
