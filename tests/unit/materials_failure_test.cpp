@@ -90,10 +90,15 @@ TEST(MaterialsFailure, JohnsonCookFailedPointCarriesNoDeviatorAndNoTension) {
   EXPECT_DOUBLE_EQ(jc->failure_strain(1.0, 0.5, 293.0), D1);
 }
 
+// A soil-like elastic solid that fails at 1 kPa of tension (failure.type = tension_cutoff).
+std::shared_ptr<const Material> soil_with_cutoff() {
+  return make({{"density", 1700.0}, {"eos.type", S("linear")}, {"eos.bulk_modulus", 50e6},
+              {"strength.type", S("elastic")}, {"strength.shear_modulus", 30e6},
+              {"failure.type", S("tension_cutoff")}, {"failure.tension_limit", 1e3}});
+}
+
 TEST(MaterialsFailure, TensionCutoffFailsAndThenCarriesNoTension) {
-  const auto mat = make({{"density", 1700.0}, {"eos.type", S("linear")}, {"eos.bulk_modulus", 50e6},
-                         {"strength.type", S("elastic")}, {"strength.shear_modulus", 30e6},
-                         {"failure.type", S("tension_cutoff")}, {"failure.tension_limit", 1e3}});
+  const auto mat = soil_with_cutoff();
   PointState st;
   st.rho = 1700;
   mat->init(st);
@@ -122,9 +127,7 @@ TEST(MaterialsFailure, TheStateAtRestKeepsAPointsFailure) {
   // evaluate_eos (a model's first state, a state carried by [run] start_from) gives the pressure
   // the failure state allows: a point failed in tension at 60 % of its density gets no tension
   // (the bare EOS: -20 MPa here; penetration debris at -10 GPa), an eroded one no pressure.
-  const auto mat = make({{"density", 1700.0}, {"eos.type", S("linear")}, {"eos.bulk_modulus", 50e6},
-                         {"strength.type", S("elastic")}, {"strength.shear_modulus", 30e6},
-                         {"failure.type", S("tension_cutoff")}, {"failure.tension_limit", 1e3}});
+  const auto mat = soil_with_cutoff();
   PointState st;
   st.rho = 1700;
   mat->init(st);
