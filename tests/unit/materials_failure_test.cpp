@@ -60,7 +60,7 @@ TEST(MaterialsFailure, JohnsonCookDamageGrowsAsItsFormulaSays) {
     const auto rows = drive_material(*mat, o);
     const double ef = D1 + D2 * std::exp(D3 / 3.0);
     for (const auto& r : rows)
-      if (r.plastic_strain > 0.0) EXPECT_NEAR(r.damage, r.plastic_strain / ef, 1e-3 * r.damage + 1e-9);
+      if (r.plastic_strain > 0.0) { EXPECT_NEAR(r.damage, r.plastic_strain / ef, 1e-3 * r.damage + 1e-9); }
   }
 }
 
@@ -109,7 +109,7 @@ TEST(MaterialsFailure, TensionCutoffFailsAndThenCarriesNoTension) {
   for (int i = 0; i < 100 && !(st.status & kFailedTension); ++i) {
     st.rho *= std::exp(-3.0 * in.dt);
     mat->update(st, in);
-    if (!(st.status & kFailedTension)) EXPECT_GE(st.p, -1e3);
+    if (!(st.status & kFailedTension)) { EXPECT_GE(st.p, -1e3); }
   }
   ASSERT_TRUE(st.status & kFailedTension);
   EXPECT_EQ(st.p, 0.0);
