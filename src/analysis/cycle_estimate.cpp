@@ -21,22 +21,21 @@ CycleEstimate extrapolate_cycles(const std::vector<double>& times, const std::ve
   // Least squares of ln dt on ln t over the samples of the probe's second half, from its
   // smallest dt on: a step that fell and then grows (a detonation's, then its products'
   // expansion) is extrapolated with the growth (seed001/explosion-case-b).
+  // The samples are in time order, so every one from k_min on is in the second half.
   size_t k_min = n - 1;
   for (size_t k = 0; k < n; ++k)
     if (times[k] >= 0.5 * t1 && dts[k] < dts[k_min]) k_min = k;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, t_first = 0.0;
   int m = 0;
-  for (size_t k = 0; k < n; ++k) {
-    if (times[k] < 0.5 * t1 || k < k_min || times[k] <= 0.0 || dts[k] <= 0.0) continue;
+  for (size_t k = k_min; k < n; ++k) {
+    if (times[k] <= 0.0) continue;
+    if (t_first == 0.0) t_first = times[k];
+    if (dts[k] <= 0.0) continue;
     const double x = std::log(times[k]), y = std::log(dts[k]);
     sx += x, sy += y, sxx += x * x, sxy += x * y;
     ++m;
   }
-  const double t_first = [&] {
-    for (size_t k = k_min; k < n; ++k)
-      if (times[k] >= 0.5 * t1 && times[k] > 0.0) return times[k];
-    return t1;
-  }();
+  if (t_first == 0.0) t_first = t1;
   const double var = m * sxx - sx * sx;
   if (m >= 4 && t1 / t_first > 1.3 && var > 0.0) {
     e.exponent = std::clamp((m * sxy - sx * sy) / var, 0.0, 0.75);

@@ -132,13 +132,17 @@ Probe probe_cycles(Model<D>& model, double points, long max_cycles = -1) {
   // sand took dt over at 1.1e-4 s and held it at 1.0e-6 s to the end: the growth gave half the
   // cycles).
   constexpr double kStiffening = 2.0;
-  if (sim.sph && !dts.empty())
-    for (size_t i = 0; i < sim.sph->p.n_real; ++i)
-      if (!(sim.sph->p.pt.status[i] & kEroded) &&
-          sim.sph->materials()[sim.sph->p.material[i]]->eos().compaction_stiffening() > kStiffening) {
+  if (sim.sph && !dts.empty()) {
+    const auto& mats = sim.sph->materials();
+    std::vector<char> stiffens(mats.size());
+    for (size_t k = 0; k < mats.size(); ++k) stiffens[k] = mats[k]->eos().compaction_stiffening() > kStiffening;
+    const auto& pts = sim.sph->p;
+    for (size_t i = 0; i < pts.n_real; ++i)
+      if (!(pts.pt.status[i] & kEroded) && stiffens[pts.material[i]]) {
         ceiling = std::min(ceiling, dts.back());
         break;
       }
+  }
   p.estimate = extrapolate_cycles(times, dts, end, interaction, ceiling);
   if (times.empty()) p.estimate.cycles = end / sim.dt;
   if (sim.run.max_cycles > 0) p.estimate.cycles = std::min<double>(p.estimate.cycles, sim.run.max_cycles);
