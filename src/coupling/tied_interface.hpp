@@ -123,6 +123,7 @@ class TiedInterface final : public Interaction<D> {
 
  private:
   void refresh_indices(const Particles<D>& p, double time);
+  void check_loaded() const;  // a restored state's indices and lengths, or std::runtime_error
   void record_particle_residual(Simulation<D>& sim);
   double correction_work(const Simulation<D>& sim) const;
   Options opt_;

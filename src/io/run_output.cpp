@@ -109,6 +109,65 @@ nlohmann::json culvert_report(const CulvertResult& c, Listing& listing) {
   return j;
 }
 
+/// summary.json's "fragments" object and the listing's lines (analysis/fragment_monitor.hpp).
+/// Masses: the model's, and the whole body's across the symmetry planes.
+nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsReport& r, Listing& listing) {
+  const FragmentResult& f = r.fragments;
+  const double whole = std::ldexp(1.0, static_cast<int>(s.find.planes.size()));
+  nlohmann::json largest = nlohmann::json::array();
+  for (size_t k = 0; k < f.fragments.size() && k < 10; ++k) {
+    const Fragment& g = f.fragments[k];
+    largest.push_back({{"particles", g.particles}, {"mass_kg", g.mass}, {"whole_mass_kg", g.whole_mass},
+                       {"planes_touched", g.planes_touched}, {"copies_in_whole_body", g.copies}});
+  }
+  nlohmann::json j{{"body", s.body},
+                   {"damage_threshold", s.damage},
+                   {"link_m", s.find.link},
+                   {"min_particles", s.find.min_particles},
+                   {"symmetry_planes", s.find.planes.size()},
+                   {"broken_mass_fraction", r.broken_fraction},
+                   {"mean_damage", r.mean_damage},
+                   {"damage_settled_s", r.settled_time},
+                   {"damage_still_growing", r.still_growing},
+                   {"fragments_whole_body", f.whole_count},
+                   {"fragments_model", f.fragments.size()},
+                   {"body_mass_kg", f.body_mass},
+                   {"intact_mass_kg", f.intact_mass},
+                   {"debris_mass_kg", f.debris_mass},
+                   {"debris_sets", f.debris_sets},
+                   {"largest", largest}};
+  listing.line(fmt::format("fragments of body \"{}\" (damage >= {:g} is broken; {} symmetry plane(s): whole-body counts "
+                           "and masses are the model's mirrored):",
+                           s.body, s.damage, s.find.planes.size()));
+  listing.line(fmt::format("  broken: {:.1f} % of the mass, mean damage {:.3f}; the broken fraction {} (within 1 % of "
+                           "its last value from t = {:.4g} ms)",
+                           100.0 * r.broken_fraction, r.mean_damage,
+                           r.still_growing ? "was still growing at the end" : "had stopped growing", 1e3 * r.settled_time));
+  std::string masses;
+  for (size_t k = 0; k < f.fragments.size() && k < 5; ++k)
+    masses += fmt::format("{}{:.4g}", k ? ", " : "", f.fragments[k].whole_mass);
+  listing.line(fmt::format("  {:g} fragment(s) of {} particles or more in the whole body ({} in the model); largest (kg): "
+                           "{}; debris {:.4g} kg of {:.4g} kg",
+                           f.whole_count, s.find.min_particles, f.fragments.size(), masses.empty() ? "none" : masses,
+                           whole * f.debris_mass, whole * f.body_mass));
+  return j;
+}
+
+/// damage_history.csv: the [fragments] body's broken mass fraction and mean damage per history
+/// row, written whole (temporary file, then renamed) with the summary.
+void write_damage_history(const std::string& path, const std::string& body, const DamageHistory& h) {
+  std::string text = fmt::format("# damage history of body \"{}\"; units: s, -, -; bastion {}\n", body, BASTION_VERSION);
+  text += "time,broken_fraction,mean_damage\n";
+  char row[96];
+  for (size_t k = 0; k < h.size(); ++k) {
+    std::snprintf(row, sizeof row, "%.10e,%.10e,%.10e\n", h.time()[k], h.broken_fraction()[k], h.mean_damage()[k]);
+    text += row;
+  }
+  vtk::write_file_atomically(path, [&](std::FILE* f) {
+    if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) throw std::runtime_error(std::strerror(errno));
+  });
+}
+
 }  // namespace
 
 template <int D>
@@ -296,6 +355,8 @@ void RunOutput<D>::write_history() {
   if constexpr (D == 2)
     if (model_.culvert && model_.fe) model_.culvert->sample(*model_.fe, sim.time);
   if (!sim.sph) return;
+  if constexpr (D >= 2)
+    if (model_.fragments) model_.fragments->sample(sim.sph->p, sim.time);
   const auto& q = gauge_quantities();
   auto col = [&](const char* name) { return static_cast<size_t>(std::find(q.begin(), q.end(), name) - q.begin()); };
   static const size_t iv = col("vx"), iu = col("ux"), is = col("sxx"), ip = col("pressure");
@@ -370,6 +431,12 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
     if (model_.crater && sim.sph) j["crater"] = crater_report(model_.crater->measure(sim.sph->p), listing_);
     if (model_.culvert && model_.fe) j["culvert"] = culvert_report(model_.culvert->result(*model_.fe), listing_);
   }
+  if constexpr (D >= 2)
+    if (model_.fragments && sim.sph) {
+      const auto& fm = *model_.fragments;
+      j["fragments"] = fragments_report(fm.settings(), fm.report(sim.sph->p), listing_);
+      write_damage_history(dir_ + "/damage_history.csv", fm.settings().body, fm.history());
+    }
   j["elements"] = elements;
   if (wall_s > 0.0 && elements > 0) j["element_steps_per_second"] = static_cast<double>(elements) * sim.cycle / wall_s;
   const std::string text = j.dump(2) + "\n";

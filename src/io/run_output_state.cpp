@@ -62,6 +62,8 @@ void RunOutput<D>::visit_state(StateVisitor& v) {
   rigid_.visit_state(v);  // loading: checks its files, cuts nothing yet
   if constexpr (D == 2)
     if (model_.culvert) model_.culvert->visit_state(v);
+  if constexpr (D >= 2)
+    if (model_.fragments) model_.fragments->visit_state(v);
   if (!v.loading()) return;
 
   // Restart: entries back, files checked first (nothing is cut unless all are there), then cut.

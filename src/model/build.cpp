@@ -377,6 +377,18 @@ Model<D> build_model(const Params& scenario) {
     else root.table("culvert").fail("part", fmt::format("found [culvert] with dimension = {}, expected dimension = 2", D));
   }
 
+  // [fragments]: the body's damage growth and its pieces (analysis/fragment_monitor.hpp).
+  if (root.has("fragments")) {
+    if constexpr (D >= 2) {
+      if (!sim.sph) root.table("fragments").fail("body", "no SPH [[bodies]]: fragments are counted on particles");
+      std::vector<double> spacings;
+      for (size_t k = 0; k < body_tables.size(); ++k) spacings.push_back(pending[k].dx);
+      model.fragments = read_fragments<D>(root, body_names, spacings, sim.sph->planes(), hdr.axisymmetric);
+    } else {
+      root.table("fragments").fail("body", "found [fragments] with dimension = 1, expected dimension = 2 or 3");
+    }
+  }
+
   root.finish();
   return model;
 }

@@ -1,4 +1,4 @@
-// Scenario keys: The top level, [run], [sph], [fe], [gravity], [crater], [culvert], [[gauges]], [[deposits]].
+// Scenario keys: The top level, [run], [sph], [fe], [gravity], [crater], [culvert], [fragments], [[gauges]], [[deposits]].
 // Each row: table, key, type, unit, default, range, meaning (core/schema.hpp says what each
 // field may hold). The builders' reads are checked against these rows (Params::check_read), and
 // docs/scenario-reference.md is printed from them: change a key here and in its builder together.
@@ -24,6 +24,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "box culvert response measurements over a 2D planar run"},
       {"scenario", "deposits", "tables:deposits", "", "(none)", "",
        "energy deposits (point-blast sources) spread over the particles within a radius"},
+      {"scenario", "fragments", "table:fragments", "", "(none)", "",
+       "a body's damage growth (every history row) and its fragments at the end (2D, 3D)"},
       {"scenario", "gauges", "tables:gauges", "", "(none)", "",
        "gauges: SPH points, or FE nodes and elements (with part)"},
       {"scenario", "gravity", "table:gravity", "", "(none)", "",
@@ -142,6 +144,14 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "radius over which the energy is spread (kernel-weighted)"},
       {"culvert", "part", "string", "", "(required)", "",
        "the concrete part, meshed as a box_culvert (its outline)"},
+      {"fragments", "body", "string", "", "(required)", "",
+       "the SPH body whose damage and pieces are measured"},
+      {"fragments", "damage", "number", "-", "0.9", "[1e-06, 1]",
+       "a particle at this damage or above (or eroded) is broken"},
+      {"fragments", "link", "number", "-", "1.5", "[1, 10]",
+       "intact particles closer than this many initial spacings belong to one fragment"},
+      {"fragments", "min_particles", "integer", "", "2", "[1, 1000000000]",
+       "connected intact sets smaller than this count as debris"},
       {"crater", "airborne_speed", "number", "m/s", "2", "> 0",
        "soil slower than this is never in flight"},
       {"crater", "bin", "number", "m", "(the soil's spacing)", "> 0",

@@ -43,4 +43,18 @@ TEST(CubeBlast, CoarseRunKeepsItsDamagedSectionAndKineticEnergy) {
   EXPECT_NEAR(share, 0.536, 0.05);  // 336 particles in the section: 0.05 is 17 of them
   EXPECT_NEAR(kinetic / 203.6, 1.0, 0.05);  // J, quarter model
   EXPECT_LT(std::abs(sim.energy_error()), 2e-3);
+
+  // [fragments] (analysis/fragment_monitor.hpp): at 0.3 ms a quarter of the concrete is broken
+  // and the rest is still one piece (the cube is not broken through this early); the intact and
+  // broken mass add up to the body's.
+  ASSERT_TRUE(model.fragments);
+  model.fragments->sample(p, sim.time);
+  const FragmentsReport fr = model.fragments->report(p);
+  std::printf("fragments: broken %.4f of the mass, %g piece(s) in the whole cube, body %.2f kg (quarter)\n",
+              fr.broken_fraction, fr.fragments.whole_count, fr.fragments.body_mass);
+  EXPECT_NEAR(fr.fragments.body_mass, model.bodies[0].mass, 1e-9 * model.bodies[0].mass);
+  EXPECT_NEAR(fr.fragments.intact_mass + fr.fragments.debris_mass, fr.fragments.body_mass, 1e-9 * fr.fragments.body_mass);
+  EXPECT_NEAR(fr.broken_fraction, 0.2513, 0.02);  // this run when [fragments] went in
+  EXPECT_DOUBLE_EQ(fr.fragments.whole_count, 1.0);
+  EXPECT_EQ(fr.fragments.fragments.size(), 1u);
 }

@@ -1,0 +1,65 @@
+#pragma once
+// [fragments]: how a body breaks (analysis/fragments.hpp). Sampled at every history row: the
+// broken mass fraction and the mean damage, so the summary says when the damage stopped
+// growing; at the end: the fragments (connected intact particles), counted for the whole body
+// across the model's symmetry planes.
+//
+//   [fragments]
+//   body = "cube"          the SPH body (required)
+//   damage = 0.9           a particle at this damage or above is broken [0.9]
+//   link = 1.5             intact particles closer than this many initial spacings are joined [1.5]
+//   min_particles = 2      smaller connected sets are debris [2]
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/fragments.hpp"
+#include "core/params.hpp"
+#include "sph/particles.hpp"
+#include "sph/sph_options.hpp"
+
+namespace bastion {
+
+class StateVisitor;
+
+struct FragmentsSettings {
+  std::string body;
+  double damage = 0.9;   // broken at or above
+  double spacing = 0.0;  // m, the body's initial spacing
+  FragmentOptions find;
+};
+
+struct FragmentsReport {
+  FragmentResult fragments;
+  double broken_fraction = 0.0;  // of the body's mass, now
+  double mean_damage = 0.0;      // mass-weighted, now
+  double settled_time = 0.0;     // s: the broken fraction within 1 % of its last value from here on
+  bool still_growing = false;    // settled only in the last tenth of the run (or not at all)
+};
+
+template <int D>
+class FragmentMonitor {
+ public:
+  FragmentMonitor(FragmentsSettings s, uint16_t body) : s_(std::move(s)), body_(body) {}
+  void sample(const Particles<D>& p, double time);
+  FragmentsReport report(const Particles<D>& p) const;
+  const FragmentsSettings& settings() const { return s_; }
+  const DamageHistory& history() const { return history_; }
+  void visit_state(StateVisitor& v);
+
+ private:
+  void fractions(const Particles<D>& p, double& broken, double& mean) const;
+  FragmentsSettings s_;
+  uint16_t body_;
+  DamageHistory history_;
+};
+
+/// Read [fragments] (2D or 3D, SPH bodies): the body by name, its spacing, the model's
+/// symmetry planes (walls and the axis of an axisymmetric run are not mirrors of the body).
+template <int D>
+std::shared_ptr<FragmentMonitor<D>> read_fragments(const Params& root, const std::vector<std::string>& body_names,
+                                                   const std::vector<double>& body_spacings,
+                                                   const std::vector<MirrorPlane>& planes, bool axisymmetric);
+
+}  // namespace bastion

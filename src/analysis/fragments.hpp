@@ -1,0 +1,85 @@
+#pragma once
+// Fragments of a broken body and the growth of its damage (seed 001 validation 2: the 1 m cube
+// "broken into several pieces"; issue 12 item 5).
+//
+// A fragment is a connected set of intact particles: damage below the threshold and not eroded.
+// Two intact particles are connected when their centres are closer than the link distance
+// (default 1.5 initial spacings: the lattice's face and face-diagonal neighbours, not the ones
+// across a broken layer one particle thick, which are 2 spacings apart). Broken particles and
+// fragments smaller than min_particles count as debris.
+//
+// Quarter and half models: a fragment that touches a symmetry plane (a particle centre within
+// 0.75 spacings of it; the first lattice row sits at 0.5) joins its mirror image there, so in
+// the whole body it is 2^k times its mass (k planes touched) and appears once for every 2^k of
+// the model's 2^n mirror copies (n planes): whole-body count = sum over fragments of 2^(n - k).
+// Without planes both are the model's own.
+#include <cstddef>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace bastion {
+
+template <int D>
+struct FragmentPoint {
+  Vec<D> x;            // current position, m
+  double mass = 0.0;   // kg (the model's: kg/m planar 2D, ring mass axisymmetric)
+  bool intact = true;  // damage below the threshold and not eroded
+};
+
+struct FragmentPlane {
+  int axis = 0;
+  double position = 0.0;  // m
+};
+
+struct FragmentOptions {
+  double link = 0.0;          // m: intact particles closer than this are connected
+  double plane_band = 0.0;    // m: a fragment touches a plane with a centre this close to it
+  size_t min_particles = 2;   // smaller connected sets are debris
+  std::vector<FragmentPlane> planes;  // the model's mirror planes (none: the model is the body)
+};
+
+struct Fragment {
+  size_t particles = 0;        // in the model
+  double mass = 0.0;           // kg in the model
+  double whole_mass = 0.0;     // kg in the whole body (mass x 2^planes_touched)
+  int planes_touched = 0;
+  double copies = 1.0;         // how many times it appears in the whole body: 2^(n - k)
+};
+
+struct FragmentResult {
+  std::vector<Fragment> fragments;  // the model's, largest whole mass first
+  double whole_count = 0.0;         // fragments in the whole body
+  double body_mass = 0.0;           // kg, model
+  double intact_mass = 0.0;         // kg, model: in fragments
+  double debris_mass = 0.0;         // kg, model: broken particles and sets below min_particles
+  size_t debris_sets = 0;           // connected intact sets below min_particles (model)
+};
+
+/// Connected intact sets of points (a cell grid of the link size and union-find: O(N)).
+template <int D>
+FragmentResult find_fragments(const std::vector<FragmentPoint<D>>& points, const FragmentOptions& opt);
+
+/// The broken mass fraction of a body over time and when it stopped growing.
+class DamageHistory {
+ public:
+  void add(double time, double broken_fraction, double mean_damage);
+  size_t size() const { return time_.size(); }
+  const std::vector<double>& time() const { return time_; }
+  const std::vector<double>& broken_fraction() const { return broken_; }
+  const std::vector<double>& mean_damage() const { return mean_; }
+  /// The first time from which the broken fraction stays within `tolerance` (a fraction of its
+  /// last value) of the last value; the first sample when it never grew; NaN without samples.
+  double settled_time(double tolerance = 0.01) const;
+  /// Whether it settled only in the last tenth of the sampled time: the run ended before the
+  /// damage stopped growing.
+  bool still_growing(double tolerance = 0.01) const;
+  /// For checkpoints: time, broken, mean interleaved.
+  std::vector<double> pack() const;
+  void unpack(const std::vector<double>& v);
+
+ private:
+  std::vector<double> time_, broken_, mean_;
+};
+
+}  // namespace bastion

@@ -1,0 +1,132 @@
+// Fragments of a broken body and its damage history (analysis/fragments.hpp) on lattices whose
+// pieces are known: a block cut by a broken layer, the mirror counts of a quarter model, debris.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "analysis/fragments.hpp"
+
+using namespace bastion;
+
+namespace {
+// An nx x ny x nz lattice of spacing dp from the origin (centres at (i + 1/2) dp), 1 kg each;
+// broken(i, j, k) marks the broken particles.
+template <class F>
+std::vector<FragmentPoint<3>> lattice(int nx, int ny, int nz, double dp, F broken) {
+  std::vector<FragmentPoint<3>> p;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k)
+        p.push_back({Vec<3>{{(i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp}}, 1.0, !broken(i, j, k)});
+  return p;
+}
+FragmentOptions options(double dp) {
+  FragmentOptions o;
+  o.link = 1.5 * dp;
+  o.plane_band = 0.75 * dp;
+  return o;
+}
+}  // namespace
+
+TEST(Fragments, AnIntactBlockIsOnePiece) {
+  const auto p = lattice(6, 5, 4, 0.01, [](int, int, int) { return false; });
+  const FragmentResult r = find_fragments<3>(p, options(0.01));
+  ASSERT_EQ(r.fragments.size(), 1u);
+  EXPECT_EQ(r.fragments[0].particles, 120u);
+  EXPECT_DOUBLE_EQ(r.whole_count, 1.0);
+  EXPECT_DOUBLE_EQ(r.debris_mass, 0.0);
+  EXPECT_DOUBLE_EQ(r.intact_mass, 120.0);
+}
+
+TEST(Fragments, ABrokenLayerOneParticleThickCutsTheBlock) {
+  // Layer i = 4 broken: pieces of 4 and 5 columns (4 x 5 x 4 = 80 and 5 x 5 x 4 = 100 particles);
+  // the intact particles across it are 2 spacings apart, beyond the 1.5-spacing link.
+  const auto p = lattice(10, 5, 4, 0.02, [](int i, int, int) { return i == 4; });
+  const FragmentResult r = find_fragments<3>(p, options(0.02));
+  ASSERT_EQ(r.fragments.size(), 2u);
+  EXPECT_EQ(r.fragments[0].particles, 100u);  // largest first
+  EXPECT_EQ(r.fragments[1].particles, 80u);
+  EXPECT_DOUBLE_EQ(r.debris_mass, 20.0);  // the broken layer
+  EXPECT_DOUBLE_EQ(r.intact_mass + r.debris_mass, r.body_mass);
+}
+
+TEST(Fragments, ALinkOfTwoSpacingsBridgesTheLayer) {
+  auto o = options(0.02);
+  o.link = 2.05 * 0.02;
+  const auto p = lattice(10, 5, 4, 0.02, [](int i, int, int) { return i == 4; });
+  EXPECT_EQ(find_fragments<3>(p, o).fragments.size(), 1u);
+}
+
+TEST(Fragments, SmallSetsAreDebris) {
+  // Everything broken but two isolated particles and one pair.
+  const auto p = lattice(8, 8, 1, 0.01, [](int i, int j, int) {
+    return !((i == 1 && j == 1) || (i == 5 && j == 5) || (i == 3 && (j == 6 || j == 7)));
+  });
+  auto o = options(0.01);
+  o.min_particles = 2;
+  const FragmentResult r = find_fragments<3>(p, o);
+  ASSERT_EQ(r.fragments.size(), 1u);
+  EXPECT_EQ(r.fragments[0].particles, 2u);
+  EXPECT_EQ(r.debris_sets, 2u);
+  EXPECT_DOUBLE_EQ(r.debris_mass, 62.0);
+}
+
+TEST(Fragments, AQuarterModelCountsTheWholeBody) {
+  // A quarter model with symmetry planes x = 0 and z = 0, cut by a broken layer at i = 4 (x) and
+  // one at k = 4 (z): four pieces in the model. The corner piece touches both planes (one piece
+  // in the whole body, 4x its mass); the two edge pieces each touch one plane (2 copies of 2x);
+  // the far piece touches none (4 copies).
+  const auto p = lattice(9, 3, 9, 0.01, [](int i, int, int k) { return i == 4 || k == 4; });
+  auto o = options(0.01);
+  o.planes = {{0, 0.0}, {2, 0.0}};
+  const FragmentResult r = find_fragments<3>(p, o);
+  ASSERT_EQ(r.fragments.size(), 4u);
+  EXPECT_DOUBLE_EQ(r.whole_count, 1.0 + 2.0 + 2.0 + 4.0);
+  double corner = 0.0, far = 0.0;
+  for (const auto& f : r.fragments) {
+    EXPECT_EQ(f.particles, 4u * 3u * 4u);
+    EXPECT_DOUBLE_EQ(f.whole_mass, std::ldexp(f.mass, f.planes_touched));
+    EXPECT_DOUBLE_EQ(f.copies, std::ldexp(1.0, 2 - f.planes_touched));
+    if (f.planes_touched == 2) corner = f.whole_mass;
+    if (f.planes_touched == 0) far = f.whole_mass;
+  }
+  EXPECT_DOUBLE_EQ(corner, 4.0 * 48.0);
+  EXPECT_DOUBLE_EQ(far, 48.0);
+  // The whole body's mass: each piece's whole mass times its copies = 4 x the model's intact mass.
+  double whole = 0.0;
+  for (const auto& f : r.fragments) whole += f.whole_mass * f.copies;
+  EXPECT_DOUBLE_EQ(whole, 4.0 * r.intact_mass);
+}
+
+TEST(Fragments, TwoDimensionsToo) {
+  std::vector<FragmentPoint<2>> p;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 3; ++j) p.push_back({Vec<2>{{(i + 0.5) * 0.1, (j + 0.5) * 0.1}}, 2.0, i != 3});
+  FragmentOptions o;
+  o.link = 0.15;
+  const FragmentResult r = find_fragments<2>(p, o);
+  ASSERT_EQ(r.fragments.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.fragments[0].mass, 18.0);
+  EXPECT_DOUBLE_EQ(r.debris_mass, 6.0);
+}
+
+TEST(DamageHistory, SettledTimeAndGrowth) {
+  DamageHistory h;
+  // Grows linearly to 0.5 at t = 4, then stays (within 0.1 % noise).
+  for (int k = 0; k <= 10; ++k) {
+    const double t = k;
+    h.add(t, k <= 4 ? 0.125 * t : 0.5 + 1e-4 * (k % 2), 0.1 * t);
+  }
+  EXPECT_DOUBLE_EQ(h.settled_time(0.01), 4.0);
+  EXPECT_FALSE(h.still_growing(0.01));
+  // Still rising at the end.
+  DamageHistory g;
+  for (int k = 0; k <= 10; ++k) g.add(k, 0.05 * k, 0.0);
+  EXPECT_TRUE(g.still_growing(0.01));
+  EXPECT_DOUBLE_EQ(g.settled_time(0.01), 10.0);
+  // Checkpoint round trip.
+  DamageHistory c;
+  c.unpack(h.pack());
+  EXPECT_EQ(c.pack(), h.pack());
+}
