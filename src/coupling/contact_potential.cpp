@@ -116,14 +116,18 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
     Vec<D> lo = X[ids_[0]], hi = X[ids_[0]];
     for (int j : ids_)
       for (int a = 0; a < D; ++a) lo[a] = std::min(lo[a], X[j][a]), hi[a] = std::max(hi[a], X[j][a]);
+    // Cells per axis in floating point first: nodes flung far out (a corrupt loaded state, found
+    // by fuzz_checkpoint: 6.7e276 m) must coarsen the grid, not overflow the conversion.
     double cell = cell_;
     std::array<long, D> nc{};
+    const double cap = 8.0 * static_cast<double>(ids_.size()) + 64.0;
     for (;;) {
-      long total = 1;
-      for (int a = 0; a < D; ++a) nc[a] = static_cast<long>((hi[a] - lo[a]) / cell) + 1, total *= nc[a];
-      if (total <= 8 * static_cast<long>(ids_.size()) + 64) break;
+      double total = 1.0;
+      for (int a = 0; a < D; ++a) total *= std::floor((hi[a] - lo[a]) / cell) + 1.0;
+      if (!(total > cap)) break;  // a NaN extent stops here too, with one cell (clamped below)
       cell *= 2.0;
     }
+    for (int a = 0; a < D; ++a) nc[a] = clamped_cell((hi[a] - lo[a]) / cell, 0, static_cast<long>(cap)) + 1;
     long total = 1;
     for (int a = 0; a < D; ++a) total *= nc[a];
     head_.assign(total, -1);
@@ -135,7 +139,7 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
     };
     for (size_t s = 0; s < ids_.size(); ++s) {
       std::array<long, D> c;
-      for (int a = 0; a < D; ++a) c[a] = std::min(nc[a] - 1, static_cast<long>((X[ids_[s]][a] - lo[a]) / cell));
+      for (int a = 0; a < D; ++a) c[a] = clamped_cell((X[ids_[s]][a] - lo[a]) / cell, 0L, nc[a] - 1);
       const long k = flat(c);
       next_[s] = head_[k];
       head_[k] = static_cast<int>(s);
