@@ -85,6 +85,7 @@ SphOptions read_sph(const Params* s, bool axisymmetric, double cfl) {
   o.rho_squared_form = s->choice("momentum_form", "rho_i_rho_j", {"rho_i_rho_j", "rho_squared"}) == "rho_squared";
   o.h_min_ratio = s->number_in("h_min_ratio", o.h_min_ratio, 1e-3, 1.0);
   o.h_max_ratio = s->number_in("h_max_ratio", o.h_max_ratio, 1.0, 1e3);
+  o.travel_fraction = s->number_in("travel_fraction", o.travel_fraction, 0.0, 10.0);
   return o;
 }
 
@@ -159,7 +160,7 @@ Model<D> build_model(const Params& scenario) {
     }
   if (hdr.axisymmetric) { align[0] = 0.0; aligned[0] = true; }
   std::vector<std::string> body_names;
-  struct Pending { std::vector<Vec<D>> x; double dx, rho, e; Vec<D> v; size_t mat; };
+  struct Pending { std::vector<Vec<D>> x; double dx, rho, e; Vec<D> v; size_t mat; double h_max_ratio; };
   std::vector<Pending> pending;
   for (const auto& bt : body_tables) {
     const Params& b = *bt;
@@ -197,6 +198,7 @@ Model<D> build_model(const Params& scenario) {
     pb.e = b.has("pressure") ? mat->eos().energy_for_pressure(pb.rho, b.number("pressure"))
                              : b.number_in("internal_energy", 0.0, 0.0, kInf);
     pb.mat = mat_index[mname];
+    pb.h_max_ratio = b.number_in("h_max_ratio", sopt.h_max_ratio, 1.0, 1e3);
     BodySummary sum{name, mname, pb.x.size(), 0.0, 0.0};
     for (const auto& x : pb.x) {
       const double vol = hdr.axisymmetric ? 2.0 * std::numbers::pi * x[0] * std::pow(dx, D) : std::pow(dx, D);
@@ -219,7 +221,8 @@ Model<D> build_model(const Params& scenario) {
     std::vector<HostLattice<D>> hosts;
     for (size_t k = 0; k < pending.size(); ++k) hosts.push_back({body_names[k], &pending[k].x, pending[k].dx, pending[k].v});
     ChargeCut<D> cut = cut_charge<D>(ch, hosts, hdr.axisymmetric, &align, &aligned);
-    Pending pc{std::move(cut.x), cut.dx, ch.density, 0.0, cut.v, ch.material};  // e = 0: the JWL EOS sets e0/rho0
+    Pending pc{std::move(cut.x), cut.dx, ch.density, 0.0, cut.v, ch.material,  // e = 0: the JWL EOS sets e0/rho0
+               charge_tables[c]->number_in("h_max_ratio", sopt.h_max_ratio, 1.0, 1e3)};
     model.bodies.push_back(BodySummary{ch.name, ch.material_name, 0, 0.0, 0.0, ch.mass});
     body_names.push_back(ch.name);
     pending.push_back(std::move(pc));
@@ -271,6 +274,11 @@ Model<D> build_model(const Params& scenario) {
   }
 
   sim.sph = std::make_unique<SphSystem<D>>(sopt, materials, body_names, planes);
+  {
+    std::vector<double> caps;
+    for (const auto& pb : pending) caps.push_back(pb.h_max_ratio);
+    sim.sph->set_body_h_max_ratio(std::move(caps));
+  }
   auto& p = sim.sph->p;
   uint32_t next_id = 0;
   for (size_t bi = 0; bi < pending.size(); ++bi) {

@@ -92,6 +92,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "corrected (renormalised) kernel gradients"},
       {"sph", "h_factor", "number", "-", "1.3", "[0.8, 3]",
        "smoothing length / particle spacing"},
+      {"sph", "travel_fraction", "number", "-", "0.25", "[0, 10]",
+       "a particle moves at most this fraction of its smoothing length per step (0: no limit)"},
       {"sph", "h_max_ratio", "number", "-", "20", "[1, 1000]",
        "largest smoothing length / initial"},
       {"sph", "h_min_ratio", "number", "-", "0.1", "[0.001, 1]",

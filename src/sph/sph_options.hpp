@@ -14,6 +14,12 @@ struct SphOptions {
   KernelType kernel = KernelType::CubicSpline;
   bool axisymmetric = false;  // D = 2 only: x = r, y = z; hoop terms on
   double cfl = 0.3;           // Courant factor on h / (c + ...)
+  /// A particle moves at most this fraction of its smoothing length per step (0: no limit).
+  /// Without it a particle flying through empty space (cold products, ejecta: c small, h grown)
+  /// takes steps far longer than h / |v| and can pass through whatever it meets between two
+  /// force evaluations (two gas jets crossing at 2 km/s with 0.8 m steps and h = 0.26 m). 0.25: two particles
+  /// closing head-on move half an h towards each other per step.
+  double travel_fraction = 0.25;
   double alpha = 1.0;         // Monaghan viscosity, linear coefficient (1.0)
   double beta = 2.0;          // quadratic coefficient (2.0)
   /// Viscosity switch (sph/viscosity_switch.hpp): per-particle alpha_i in [alpha_min, alpha],

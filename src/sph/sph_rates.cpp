@@ -120,7 +120,8 @@ void SphSystem<D>::rates(double dt) {
     double ratio = er;
     if constexpr (D == 2) ratio = std::sqrt(er);
     else if constexpr (D == 3) ratio = std::cbrt(er);
-    p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], opt_.h_max_ratio * p.h0[i]);
+    const double cap = body_h_max_.empty() ? opt_.h_max_ratio : body_h_max_[p.body[i]];
+    p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], cap * p.h0[i]);
   }
   update_viscosity_switch(opt_, n, dt, p.L, p.material, switch_on_, p.h, p.pt.c, active_, p.visc_q, p.divv_prev);
 }

@@ -176,6 +176,10 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
       double dt = sound_step(i);
       const double amag = norm(p.a[i]);
       if (amag > 0.0) dt = std::min(dt, opt_.cfl * std::sqrt(p.h[i] / amag));
+      if (opt_.travel_fraction > 0.0) {
+        const double vmag = norm(p.v[i]);
+        if (vmag > 0.0) dt = std::min(dt, opt_.travel_fraction * p.h[i] / vmag);
+      }
       if (dt < tbest) { tbest = dt; twho = i; }
     }
 #pragma omp critical(sph_stable_dt)

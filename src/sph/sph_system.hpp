@@ -61,6 +61,11 @@ class SphSystem final : public Body<D> {
   const std::vector<std::shared_ptr<const Material>>& materials() const { return materials_; }
   const std::vector<std::string>& body_names() const { return body_names_; }
   const std::vector<MirrorPlane>& planes() const { return planes_; }
+  /// Largest smoothing length / initial per body (index = the particles' body), as LS-DYNA's
+  /// HMAX per part: a solid thrown apart keeps its support while the gas beside it expands.
+  /// Empty: [sph] h_max_ratio for every body.
+  void set_body_h_max_ratio(std::vector<double> caps) { body_h_max_ = std::move(caps); }
+  const std::vector<double>& body_h_max_ratio() const { return body_h_max_; }
   /// Planar density eta (rho, or |r| rho axisymmetric) and planar mass of point i.
   double eta(size_t i) const { return opt_.axisymmetric ? std::abs(p.x[i][0]) * p.pt.rho[i] : p.pt.rho[i]; }
   double planar_mass(size_t i) const;
@@ -89,6 +94,7 @@ class SphSystem final : public Body<D> {
   std::vector<std::shared_ptr<const Material>> materials_;
   std::vector<std::string> body_names_;
   std::vector<MirrorPlane> planes_;
+  std::vector<double> body_h_max_;  // per body; empty: opt_.h_max_ratio
   NeighborList<D> nlist_;
   std::vector<Sym3> art_stress_;  // R_i of Gray et al. 2001 (already divided by eta^2), per point
   std::vector<uint8_t> as_on_;     // per point: artificial stress non-zero
