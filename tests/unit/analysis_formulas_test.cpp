@@ -54,8 +54,9 @@ TEST(Estimates, ChargeInSoilGivesTm5855AtEachGauge) {
   for (const auto& l : lines)
     if (l.formula.find("TM 5-855-1") != std::string::npos) {
       ++tm;
-      if (l.subject.find("fe_side_1.0m") != std::string::npos && l.formula.find("n = 3") != std::string::npos)
+      if (l.subject.find("fe_side_1.0m") != std::string::npos && l.formula.find("n = 3") != std::string::npos) {
         EXPECT_NEAR(l.value, tm5855_peak_velocity(1.0, 1.0, 1.0, 3.0), 1e-12);
+      }
     }
   EXPECT_EQ(tm, 9);  // 3 gauges x 3 attenuation exponents
   EXPECT_NE(lines.front().note.find("0.3 m below the ground surface"), std::string::npos) << lines.front().note;

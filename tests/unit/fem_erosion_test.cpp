@@ -67,7 +67,9 @@ TEST(FemErosion, ErodedElementsKeepStatusAndEnergy) {
     if (live[i] == 0) {
       EXPECT_GT(fe.nodes.m[i], 0.0);
       for (int k = 0; k < 2; ++k)
-        if (!(fe.nodes.fixed[i] >> k & 1)) EXPECT_EQ(fe.nodes.a[i][k], 0.0);
+        if (!(fe.nodes.fixed[i] >> k & 1)) {
+          EXPECT_EQ(fe.nodes.a[i][k], 0.0);
+        }
     }
 }
 
