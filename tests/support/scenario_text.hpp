@@ -16,4 +16,17 @@ inline std::string mirror_box_2d(double x_max, double y_max) {
   return s;
 }
 
+/// Two 0.1 m squares of compressed ideal gas (10 kg/m3, 2e5 J/kg, 1 cm particles), bodies
+/// "left" at the origin and "right" 10 m away along x, expanding into vacuum to end_time (s);
+/// `sph` is put under [sph], `left_keys` into the left body's table.
+inline std::string two_gas_squares(double end_time, const std::string& sph, const std::string& left_keys) {
+  std::string s = fmt::format("[run]\ndimension = 2\nend_time = {:.17e}\n[sph]\n{}\n", end_time, sph);
+  s += "[materials.gas]\ndensity = 10.0\neos = { type = \"ideal_gas\", gamma = 1.4 }\n";
+  for (const auto& [name, x0] : {std::pair{"left", 0.0}, {"right", 10.0}})
+    s += fmt::format("[[bodies]]\nname = \"{}\"\nmaterial = \"gas\"\nspacing = 0.01\ninternal_energy = 2.0e5\n{}\n"
+                     "shape = {{ type = \"box\", min = [{}, 0.0], max = [{}, 0.1] }}\n",
+                     name, x0 == 0.0 ? left_keys : "", x0, x0 + 0.1);
+  return s;
+}
+
 }  // namespace bastion::test

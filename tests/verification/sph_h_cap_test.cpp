@@ -13,6 +13,7 @@
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 #include "sph/sph_system.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
@@ -23,28 +24,7 @@ struct Ratios {
 };
 
 Ratios expand(const std::string& cap_key) {
-  const std::string text = fmt::format(R"(
-[run]
-dimension = 2
-end_time = 1.0
-[materials.gas]
-density = 10.0
-eos = {{ type = "ideal_gas", gamma = 1.4 }}
-[[bodies]]
-name = "capped"
-material = "gas"
-spacing = 0.01
-internal_energy = 2.0e5
-{}
-shape = {{ type = "box", min = [0.0, 0.0], max = [0.1, 0.1] }}
-[[bodies]]
-name = "free"
-material = "gas"
-spacing = 0.01
-internal_energy = 2.0e5
-shape = {{ type = "box", min = [10.0, 0.0], max = [10.1, 0.1] }}
-)",
-                                       cap_key);
+  const std::string text = test::two_gas_squares(1.0, "", cap_key);
   Params root = parse_toml_params(text, "h_cap.toml");
   Model<2> model = build_model<2>(root);
   auto& sim = *model.sim;

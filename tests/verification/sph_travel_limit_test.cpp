@@ -8,46 +8,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <string>
-
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
 namespace {
 
-std::string jets(double travel) {
-  return fmt::format(R"(
-[run]
-dimension = 2
-end_time = 6.0e-3
-[sph]
-travel_fraction = {}
-[materials.gas]
-density = 10.0
-eos = {{ type = "ideal_gas", gamma = 1.4 }}
-[[bodies]]
-name = "left"
-material = "gas"
-spacing = 0.01
-internal_energy = 2.0e5
-shape = {{ type = "box", min = [0.0, 0.0], max = [0.1, 0.1] }}
-[[bodies]]
-name = "right"
-material = "gas"
-spacing = 0.01
-internal_energy = 2.0e5
-shape = {{ type = "box", min = [10.0, 0.0], max = [10.1, 0.1] }}
-)",
-                     travel);
-}
-
 double run_to_end(double travel) {
-  Params root = parse_toml_params(jets(travel), "jets.toml");
+  Params root = parse_toml_params(test::two_gas_squares(6.0e-3, fmt::format("travel_fraction = {}", travel), ""), "jets.toml");
   Model<2> model = build_model<2>(root);
   auto& sim = *model.sim;
   sim.initialize();
