@@ -41,7 +41,7 @@ struct FragmentOptions {
 
 struct Fragment {
   size_t particles = 0;        // in the model
-  double mass = 0.0;           // kg in the model
+  double mass = 0.0;           // kg in the model (kg/m planar 2D, ring mass axisymmetric)
   double whole_mass = 0.0;     // kg in the whole body (mass x 2^planes_touched)
   int planes_touched = 0;
   double copies = 1.0;         // how many times it appears in the whole body: 2^(n - k)

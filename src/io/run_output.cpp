@@ -146,8 +146,8 @@ nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsRepor
   std::string masses;
   for (size_t k = 0; k < f.fragments.size() && k < 5; ++k)
     masses += fmt::format("{}{:.4g}", k ? ", " : "", f.fragments[k].whole_mass);
-  listing.line(fmt::format("  {:g} fragment(s) of {} particles or more in the whole body ({} in the model); largest (kg): "
-                           "{}; debris {:.4g} kg of {:.4g} kg",
+  listing.line(fmt::format("  {:g} fragment(s) of {} particles or more in the whole body ({} in the model); largest "
+                           "(kg; kg/m planar 2D): {}; debris {:.4g} of {:.4g}",
                            f.whole_count, s.find.min_particles, f.fragments.size(), masses.empty() ? "none" : masses,
                            whole * f.debris_mass, whole * f.body_mass));
   return j;
