@@ -257,6 +257,7 @@ class SectionReader final : public StateVisitor {
  public:
   SectionReader(const CheckpointSections& s, std::string section) : s_(s), section_(std::move(section)) {}
   bool loading() const override { return true; }
+  size_t max_records() const override { return s_.file().payload.size(); }
   void record(std::string_view name, size_t elem_size, size_t, const std::function<void*(size_t)>& data) override {
     if (name == "section") {  // the section check of StateVisitor::section
       void* dst = data(section_.size());

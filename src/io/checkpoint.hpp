@@ -81,6 +81,7 @@ class CheckpointReader final : public StateVisitor {
   void record(std::string_view name, size_t elem_size, size_t count,
               const std::function<void*(size_t)>& data) override;
   bool at_end() const { return pos_ == f_.payload.size(); }
+  size_t max_records() const override { return f_.payload.size() - pos_; }  // a record is at least a byte
   /// The name of the next record without consuming it ("" at the end).
   std::string peek_name() const;
 

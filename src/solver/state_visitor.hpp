@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -63,9 +64,15 @@ class StateVisitor {
   void arrays(std::string_view name, std::vector<std::vector<T>>& v) {
     size_t n = v.size();
     value(std::string(name) + ".count", n);
+    // Each of the n arrays is a record of its own: a count past what the file can hold is a
+    // corrupt one (fuzz_checkpoint: 2.5e18 outer arrays asked of the allocator).
+    if (loading() && n > max_records()) mismatch(std::string(name) + ".count", "a count the file can hold", n);
     if (loading()) v.resize(n);
     for (size_t k = 0; k < n; ++k) array(std::string(name) + "." + std::to_string(k), v[k]);
   }
+  /// Loading: an upper bound on the records still to come (a count read from the file is
+  /// checked against it before anything is allocated for it).
+  virtual size_t max_records() const { return std::numeric_limits<size_t>::max(); }
   /// Name prefix for the records that follow (a body or an interaction); the loader checks it.
   void section(const std::string& name) {
     std::string s = name;
