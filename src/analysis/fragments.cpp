@@ -107,7 +107,6 @@ FragmentResult find_fragments(const std::vector<FragmentPoint<D>>& points, const
       if (std::abs(points[i].x[opt.planes[p].axis] - opt.planes[p].position) < opt.plane_band) a.planes |= 1u << p;
   }
   const int n_planes = static_cast<int>(opt.planes.size());
-  r.debris_mass = r.body_mass;
   for (const Acc& a : sets) {
     if (a.n < opt.min_particles) {
       ++r.debris_sets;
