@@ -2,13 +2,6 @@
 
 namespace bastion {
 
-namespace {
-template <class F>
-void for_each_array(PointArrays& a, F&& f) {
-  f(a.rho); f(a.e); f(a.p); f(a.c); f(a.eps_p); f(a.eps_p_rate); f(a.damage); f(a.alpha);
-  f(a.temperature); f(a.burn); f(a.strain_rate); f(a.eff_strain); f(a.extra0); f(a.extra1); f(a.s); f(a.status);
-}
-}  // namespace
 
 void PointArrays::resize(size_t n) {
   const PointState def;
@@ -36,7 +29,7 @@ void PointArrays::scatter(size_t i, const PointState& st) {
 }
 
 void PointArrays::permute(const std::vector<uint32_t>& perm) {
-  for_each_array(*this, [&perm](auto& v) {
+  for_each_array([&perm](auto& v) {
     auto old = v;
     v.resize(perm.size());
     for (size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
@@ -44,7 +37,7 @@ void PointArrays::permute(const std::vector<uint32_t>& perm) {
 }
 
 void PointArrays::copy(size_t to, size_t from) {
-  for_each_array(*this, [to, from](auto& v) { v[to] = v[from]; });
+  for_each_array([to, from](auto& v) { v[to] = v[from]; });
 }
 
 const std::vector<double>* PointArrays::scalar_field(const std::string& name) const {

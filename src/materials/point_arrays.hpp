@@ -22,6 +22,12 @@ struct PointArrays {
   void permute(const std::vector<uint32_t>& perm);
   /// Copy point `from` into slot `to` (ghosts mirror their source).
   void copy(size_t to, size_t from);
+  /// f(array) for every per-point array (permute, copy, and the ranks' particle records).
+  template <class F>
+  void for_each_array(F&& f) {
+    f(rho); f(e); f(p); f(c); f(eps_p); f(eps_p_rate); f(damage); f(alpha);
+    f(temperature); f(burn); f(strain_rate); f(eff_strain); f(extra0); f(extra1); f(s); f(status);
+  }
   /// Output field by name ("plastic_strain", "damage", "distension", "temperature",
   /// "burn_fraction", "strain_rate", "plastic_strain_rate", "effective_strain"), or nullptr.
   const std::vector<double>* scalar_field(const std::string& name) const;

@@ -122,6 +122,13 @@ std::vector<std::string> carry_state(Model<D>& model, const CheckpointFile& f, c
     const auto a_bodies = split_lines(bnames), a_mats = split_lines(mnames);
     Particles<D> a;
     visit_particles(*rd, a);
+    // Each array was read with its own count: one of another length is a corrupt file
+    // (fuzz_checkpoint: a body array shorter than the positions was read past its end).
+    a.order_key.resize(a.x.size());  // not stored: set at the next re-sort
+    a.for_each_array([&](const auto& v) {
+      if (v.size() != a.x.size())
+        fail(fmt::format("the SPH particle arrays have different lengths ({} and {})", v.size(), a.x.size()));
+    });
     auto& sph = *sim.sph;
     const auto& b_bodies = sph.body_names();
     std::vector<int> body_map(a_bodies.size(), -1), mat_map(a_mats.size(), -1);

@@ -30,6 +30,9 @@ struct Particles {
   std::vector<double> visc_q;        // viscosity switch: alpha_i / alpha_max (1 without a switch)
   std::vector<double> divv_prev;     // viscosity switch: div v of the previous step, 1/s
   std::vector<uint32_t> id;          // stable particle id (output, checksums)
+  // Morton code of the particle's cell at the last re-sort: with id, its place in the order of
+  // the particles (the order of every pair sum), the same on one rank or many.
+  std::vector<uint64_t> order_key;
   std::vector<uint16_t> material, body;
   std::vector<uint32_t> ghost_source;  // for ghosts: index of the real particle mirrored
   std::vector<uint8_t> ghost_flip;     // for ghosts: bit i set = mirrored across plane i (in order)
@@ -41,8 +44,18 @@ struct Particles {
 
   void resize(size_t n) {
     x.resize(n); v.resize(n); a.resize(n); vp.resize(n); m.resize(n); h.resize(n); h0.resize(n); eta0.resize(n); eta_w.resize(n); h_next.resize(n);
-    drho.resize(n); de.resize(n); L.resize(n); Binv.resize(n, Sym3::identity()); mu_max.resize(n); de_visc.resize(n); visc_q.resize(n, 1.0); divv_prev.resize(n); id.resize(n); material.resize(n);
+    drho.resize(n); de.resize(n); order_key.resize(n); L.resize(n); Binv.resize(n, Sym3::identity()); mu_max.resize(n); de_visc.resize(n); visc_q.resize(n, 1.0); divv_prev.resize(n); id.resize(n); material.resize(n);
     body.resize(n); ghost_source.resize(n); ghost_flip.resize(n); ghost_noslip.resize(n); pt.resize(n);
+  }
+
+  /// f(array) for every per-particle array, the material state's too: what a particle is, as
+  /// moved between MPI ranks (sph/sph_domain.cpp). ghost_* describe ghosts only.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(x); f(v); f(a); f(vp); f(m); f(h); f(h0); f(eta0); f(eta_w); f(h_next); f(drho); f(de);
+    f(L); f(Binv); f(mu_max); f(de_visc); f(visc_q); f(divv_prev); f(id); f(material); f(body);
+    f(order_key);
+    pt.for_each_array(f);
   }
 
   /// Reorder real particles (drops ghosts): new[k] = old[perm[k]].
@@ -53,7 +66,7 @@ struct Particles {
       for (size_t k = 0; k < perm.size(); ++k) vec[k] = old[perm[k]];
     };
     apply(x); apply(v); apply(a); apply(vp); apply(m); apply(h); apply(h0); apply(eta0); apply(eta_w); apply(h_next); apply(drho); apply(de);
-    apply(L); apply(Binv); apply(mu_max); apply(de_visc); apply(visc_q); apply(divv_prev); apply(id); apply(material); apply(body);
+    apply(L); apply(Binv); apply(mu_max); apply(de_visc); apply(visc_q); apply(divv_prev); apply(id); apply(order_key); apply(material); apply(body);
     pt.permute(perm);
   }
 };
