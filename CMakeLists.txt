@@ -51,10 +51,23 @@ configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/bastion_ver
 # One library for the solver; each src/<concern>/ folder contributes its sources.
 file(GLOB_RECURSE BASTION_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER BASTION_SOURCES EXCLUDE REGEX "src/app/.*")
+# Distributed runs (issue 15): -DBASTION_MPI=ON links OpenMPI and compiles parallel/comm_mpi.cpp;
+# the default build compiles the one-rank parallel/comm_serial.cpp and needs no MPI.
+option(BASTION_MPI "Build with MPI (mpirun -np N bastion run ...)" OFF)
+if(BASTION_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  list(FILTER BASTION_SOURCES EXCLUDE REGEX "src/parallel/comm_serial.cpp")
+else()
+  list(FILTER BASTION_SOURCES EXCLUDE REGEX "src/parallel/comm_mpi.cpp")
+endif()
 add_library(bastion_lib STATIC ${BASTION_SOURCES})
 target_include_directories(bastion_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bastion_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
   nlohmann_json::nlohmann_json Eigen3::Eigen)
+if(BASTION_MPI)
+  target_link_libraries(bastion_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(bastion_lib PUBLIC BASTION_MPI=1)
+endif()
 if(BASTION_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # The numerical kernels keep edge coverage but not libFuzzer's comparison tracing: their loop
   # bounds guide no mutation, and tracing every pair-loop compare took half of each fuzz

@@ -5,12 +5,13 @@ EXAMPLE ?= examples/sedov-2d.toml
 OUT ?= results/$(basename $(notdir $(EXAMPLE)))
 
 SAN_BUILD ?= build-san
+MPI_BUILD ?= build-mpi
 FUZZ_RUNS ?= 1000000
 # ASan: leaks are errors too; UBSan: a report stops the test (built -fno-sanitize-recover).
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all deps configure build run test reference-docs san-configure test-sanitize fuzz fuzz-short validate bench clean
+.PHONY: all deps configure build run test test-mpi reference-docs san-configure test-sanitize fuzz fuzz-short validate bench clean
 
 all: build
 
@@ -34,6 +35,14 @@ reference-docs: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -L default -j$(JOBS) --timeout 900
+	@$(MAKE) --no-print-directory test-mpi
+
+# The MPI build (own folder, -DBASTION_MPI=ON, OpenMPI from Debian) and its tests (label mpi:
+# the same model on 1, 2 and 3 ranks against one rank, bit for bit; issue 15).
+test-mpi: deps
+	@cmake -S . -B $(MPI_BUILD) -DCMAKE_BUILD_TYPE=Release -DBASTION_MPI=ON >/dev/null
+	@cmake --build $(MPI_BUILD) -j$(JOBS) --target mpi_tests
+	cd $(MPI_BUILD) && ctest --output-on-failure -L mpi --timeout 900
 
 # One clang-14 build with AddressSanitizer + UBSan (own folder) serves both: the default suite
 # (test-sanitize) and the libFuzzer targets (fuzz: the scenario reader through `bastion check`'s
@@ -63,4 +72,4 @@ bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b; done
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(MPI_BUILD)

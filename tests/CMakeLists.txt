@@ -54,3 +54,23 @@ endforeach()
 if(BASTION_SANITIZE)
   set_tests_properties(cli_examples_check PROPERTIES ENVIRONMENT "BASTION_CHECK_PROBE_CYCLES=2")
 endif()
+
+# Distributed runs (issue 15; -DBASTION_MPI=ON): each tests/mpi/*_test.cpp under mpirun at 1,
+# 2 and 3 ranks, label "mpi". Oversubscribed (more ranks than cores on a laptop or CI) and
+# allowed as root (CI runs as root), with passive OpenMP waits and one thread a rank.
+if(BASTION_MPI)
+  add_custom_target(mpi_tests)
+  file(GLOB MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*_test.cpp)
+  foreach(src ${MPI_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE bastion_lib GTest::gtest)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    add_dependencies(mpi_tests ${name})
+    foreach(np 1 2 3)
+      add_test(NAME ${name}_np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+        --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE $<TARGET_FILE:${name}>)
+      set_tests_properties(${name}_np${np} PROPERTIES LABELS "mpi" TIMEOUT 600)
+    endforeach()
+  endforeach()
+endif()

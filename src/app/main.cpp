@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,45 @@
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
 #include "bastion_version.hpp"
+#include "parallel/comm.hpp"
+
+namespace {
+
+/// Ranks the launcher says this process is one of (mpirun / srun set these), 1 outside one.
+int launcher_ranks() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_NTASKS"})
+    if (const char* v = std::getenv(var)) return std::max(1, std::atoi(v));
+  return 1;
+}
+
+/// `bastion run` on several ranks: refused until the run command's output and checkpoints are
+/// distributed (the SPH solver is: tests/mpi). Without MPI in this build, N copies would each
+/// run the whole model into the same folder. Returns the exit code, or -1 to go on.
+int refuse_ranks(bool run_cmd) {
+  const int ranks = bastion::Comm::built_with_mpi() ? bastion::Comm::world().size() : launcher_ranks();
+  if (ranks < 2) return -1;
+  const bool root = bastion::Comm::world().rank() == 0;
+  if (!bastion::Comm::built_with_mpi()) {
+    if (run_cmd)
+      fmt::print(stderr, "ERROR: bastion run started as one of {} ranks, but this bastion was built without MPI: each "
+                         "rank would run the whole model into the same folder. Build with -DBASTION_MPI=ON (`make "
+                         "test-mpi` makes build-mpi/), or run it without mpirun.\n", ranks);
+    return run_cmd ? bastion::exit_code::bad_input : -1;
+  }
+  if (root)
+    fmt::print(stderr, "ERROR: distributed runs from the command line are not available yet ({} ranks): the SPH "
+                       "solver is distributed (docs/architecture.md, Distributed runs), the run command's output, "
+                       "checkpoints and the other bodies are not. Run with one rank.\n", ranks);
+  return bastion::exit_code::bad_input;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  bastion::Comm::init(&argc, &argv);
+  struct Finalize {
+    ~Finalize() { bastion::Comm::finalize(); }
+  } finalize;
   // `bastion help [COMMAND]` is `bastion [COMMAND] --help`.
   std::vector<std::string> words(argv + 1, argv + argc);
   if (!words.empty() && words[0] == "help") {
@@ -75,6 +113,7 @@ int main(int argc, char** argv) {
     fmt::print("bastion {}\n", BASTION_VERSION);
     return 0;
   }
+  if (const int rc = refuse_ranks(bool(*run_cmd)); rc >= 0) return rc;
   if (*run_cmd) return bastion::run_scenario(run);
   if (*check_cmd) return bastion::check_scenario(check_file, check_sets, check_probe);
   if (*estimate_cmd) return bastion::estimate_scenario(estimate_file, estimate_sets);

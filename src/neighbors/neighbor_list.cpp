@@ -464,9 +464,29 @@ inline uint64_t spread_bits(uint64_t v) {
 }  // namespace
 
 template <int D>
-std::vector<uint32_t> morton_order(std::span<const Vec<D>> x, double cell_size) {
+MortonGrid<D> morton_grid(const Vec<D>& lo, double extent, double cell_size) {
   if (!(cell_size > 0.0) || !std::isfinite(cell_size))
     throw std::invalid_argument("morton_order: cell_size must be finite and > 0, got " + std::to_string(cell_size));
+  MortonGrid<D> g;
+  g.lo = lo;
+  // Coarsen by powers of two until every cell coordinate fits in kBits.
+  g.inv = 1.0 / cell_size;
+  while (std::floor(extent * g.inv) > MortonGrid<D>::kMaxCoord) g.inv *= 0.5;
+  return g;
+}
+
+template <int D>
+uint64_t MortonGrid<D>::code(const Vec<D>& x) const {
+  uint64_t code = 0;
+  for (int d = 0; d < D; ++d) {
+    const double c = std::min(std::floor((x[d] - lo[d]) * inv), kMaxCoord);
+    code |= spread_bits<D>(static_cast<uint64_t>(c)) << d;
+  }
+  return code;
+}
+
+template <int D>
+std::vector<uint32_t> morton_order(std::span<const Vec<D>> x, double cell_size) {
   const size_t n = x.size();
   if (n >= std::numeric_limits<uint32_t>::max())
     throw std::invalid_argument("morton_order: too many points for 32-bit indices");
@@ -476,24 +496,13 @@ std::vector<uint32_t> morton_order(std::span<const Vec<D>> x, double cell_size) 
       if (!std::isfinite(x[i][d])) bad_point("morton_order", i, "has a non-finite coordinate");
     lo = cwise_min(lo, x[i]);
   }
-  constexpr int kBits = D == 1 ? 63 : (D == 2 ? 31 : 21);
-  constexpr double kMaxCoord = static_cast<double>((uint64_t{1} << kBits) - 1);
-  // Coarsen by powers of two until every cell coordinate fits in kBits.
-  double inv = 1.0 / cell_size, extent = 0.0;
+  double extent = 0.0;
   for (size_t i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) extent = std::max(extent, x[i][d] - lo[d]);
-  while (std::floor(extent * inv) > kMaxCoord) inv *= 0.5;
-
+  const MortonGrid<D> grid = morton_grid<D>(lo, extent, cell_size);
   std::vector<std::pair<uint64_t, uint32_t>> keyed(n);
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
-    uint64_t code = 0;
-    for (int d = 0; d < D; ++d) {
-      const double c = std::min(std::floor((x[i][d] - lo[d]) * inv), kMaxCoord);
-      code |= spread_bits<D>(static_cast<uint64_t>(c)) << d;
-    }
-    keyed[i] = {code, static_cast<uint32_t>(i)};
-  }
+  for (size_t i = 0; i < n; ++i) keyed[i] = {grid.code(x[i]), static_cast<uint32_t>(i)};
   std::sort(keyed.begin(), keyed.end());  // (code, index) pairs are unique: ties keep index order
   std::vector<uint32_t> perm(n);
   for (size_t k = 0; k < n; ++k) perm[k] = keyed[k].second;
@@ -506,5 +515,11 @@ template class NeighborList<3>;
 template std::vector<uint32_t> morton_order<1>(std::span<const Vec<1>>, double);
 template std::vector<uint32_t> morton_order<2>(std::span<const Vec<2>>, double);
 template std::vector<uint32_t> morton_order<3>(std::span<const Vec<3>>, double);
+template struct MortonGrid<1>;
+template struct MortonGrid<2>;
+template struct MortonGrid<3>;
+template MortonGrid<1> morton_grid<1>(const Vec<1>&, double, double);
+template MortonGrid<2> morton_grid<2>(const Vec<2>&, double, double);
+template MortonGrid<3> morton_grid<3>(const Vec<3>&, double, double);
 
 }  // namespace bastion

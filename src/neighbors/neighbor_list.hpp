@@ -136,6 +136,21 @@ class NeighborList {
 template <int D>
 std::vector<uint32_t> morton_order(std::span<const Vec<D>> x, double cell_size);
 
+/// The Morton grid itself, for callers that hold the points in pieces (MPI ranks: lo and extent
+/// reduced over all of them first): code(x) is the Z-order code of x's cell, the key
+/// morton_order sorts by. morton_grid throws std::invalid_argument unless cell_size > 0.
+template <int D>
+struct MortonGrid {
+  static constexpr int kBits = D == 1 ? 63 : (D == 2 ? 31 : 21);
+  static constexpr double kMaxCoord = static_cast<double>((uint64_t{1} << kBits) - 1);
+  Vec<D> lo;   // lower corner of the points' bounding box, m
+  double inv;  // 1 / cell size (coarsened by powers of two to fit kBits per axis), 1/m
+  uint64_t code(const Vec<D>& x) const;
+};
+/// extent: the largest x[d] - lo[d] over the points and axes, m.
+template <int D>
+MortonGrid<D> morton_grid(const Vec<D>& lo, double extent, double cell_size);
+
 extern template class NeighborList<1>;
 extern template class NeighborList<2>;
 extern template class NeighborList<3>;

@@ -57,7 +57,7 @@ void SphSystem<D>::internal_forces(double time) {
   }
   const uint32_t* const offs = nlist_.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {  // owned particles (the halo's forces are their owners')
     Vec<D> acc{};
     double de = 0.0, de_visc = 0.0, mu_max = 0.0;
     const Vec<D> xi = p.x[i], vi = p.vp[i];

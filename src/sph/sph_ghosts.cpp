@@ -26,6 +26,7 @@ void SphSystem<D>::rebuild_ghosts() {
   if (planes_.empty()) return;
   double hmax = 0.0;
   for (size_t i = 0; i < p.n_real; ++i) hmax = std::max(hmax, p.h[i]);
+  if (distributed()) hmax = comm_->max(hmax);  // the reach of one rank's ghosts: a subsequence of them
   // Planes one after another over all points so far: corner ghosts come out of the second plane.
   if (planes_.size() > 8) throw NumericalError("boundaries", 0.0, "at most 8 mirror planes are supported");
   for (size_t pi = 0; pi < planes_.size(); ++pi) {

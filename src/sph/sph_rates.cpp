@@ -35,7 +35,7 @@ void SphSystem<D>::rates(double dt) {
   RatesPacked* const pk = rpk_.data();
   pair_j_.resize(nlist_.pair_count());
   pair_f_.resize(nlist_.pair_count());
-  pair_n_.resize(n);
+  pair_n_.assign(n, 0);  // the halo's stay 0: their sums are their owners'
   const uint32_t* const offs = nlist_.offsets().data();
   // Who takes part in this step's pair sums (rates and forces alike): the points not eroded
   // when the step's rates begin. A point that erodes in this step's material update still
@@ -48,8 +48,9 @@ void SphSystem<D>::rates(double dt) {
     const size_t src = k < n ? k : p.ghost_source[k];
     active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
   }
+  // Owned particles only (distributed: the halo's rates come from their owners).
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     if (!active_[i]) {  // eroded: out of the continuum, no rates (density, energy, h frozen)
       p.L[i] = Mat3{};
       p.Binv[i] = Sym3::identity();
@@ -104,7 +105,7 @@ void SphSystem<D>::rates(double dt) {
   // used are kept as the forces' weights (eta_w), so continuity, momentum and energy use one set
   // of volumes and energy stays exact; then density and the next smoothing length advance.
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     p.eta_w[i] = eta(i);
     const double rho = p.pt.rho[i];
     const double div = p.L[i].trace();
@@ -132,11 +133,10 @@ void SphSystem<D>::density_diffusion_rates() {
   // f = (dW/dr)/r, the Brookshaw Laplacian of the density over the step's pair cache; pairs of
   // one material only (a density jump between materials is physical). On strength materials.
   if (!(opt_.density_diffusion > 0.0)) return;
-  const size_t n = p.n_real;
-  rho_diff_.assign(n, 0.0);
+  rho_diff_.assign(p.n_real, 0.0);
   const RatesPacked* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     if (!active_[i] || !strength_[p.material[i]]) continue;
     const double rhoi = p.pt.rho[i], hi = p.h[i], ci = p.pt.c[i];
     double acc = 0.0;
@@ -152,11 +152,10 @@ void SphSystem<D>::tension_pressure_average() {
   // p_i = sum_j V_j p_j W_ij / sum_j V_j W_ij over i itself and its same-material partners in
   // the pair cache (h_ij as the rates), with the pressures the step began with. The mean of a
   // smooth field is kept to second order; a particle-scale (checkerboard) mode is averaged out.
-  const size_t n = p.n_real;
-  p_tension_.assign(n, 0.0);
+  p_tension_.assign(p.n_real, 0.0);
   const RatesPacked* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     const double w0 = pk[i].vol * kernel_.value(0.0, p.h[i]);
     double num = w0 * p.pt.p[i], den = w0;
     for_same_material_pairs(i, [&](uint32_t j, double) {
@@ -183,10 +182,10 @@ void SphSystem<D>::fill_pair_cache() {
   const size_t n = p.n_real;
   pair_j_.resize(nlist_.pair_count());
   pair_f_.resize(nlist_.pair_count());
-  pair_n_.resize(n);
+  pair_n_.assign(n, 0);
   const uint32_t* const offs = nlist_.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     uint32_t cnt = 0;
     if (active_[i]) {
       const Vec<D> xi = p.x[i];

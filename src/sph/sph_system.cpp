@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/exact_sum.hpp"
 #include "solver/bad_points.hpp"
 #include "sph/viscosity_switch.hpp"
 
@@ -60,6 +61,10 @@ void SphSystem<D>::initialize(double time) {
     p.h_next[i] = p.h0[i];
     p.eta0[i] = eta(i);
   }
+  own0_ = 0;
+  own1_ = p.n_real;
+  if (distributed() && !carried_.empty())
+    throw InputError(SourceLoc{}, "run.start_from", "a distributed run cannot start from another run's state yet");
   art_stress_.assign(p.n_real, Sym3{});
   as_on_.assign(p.n_real, 0);
   prepare(time);
@@ -91,33 +96,29 @@ void SphSystem<D>::drift(double dt) {
 template <int D>
 void SphSystem<D>::prepare(double time) {
   pair_cache_ok_ = false;  // positions moved (drift)
+  exchange_halo();         // distributed: the halo's copies of this step's drifted particles
   refresh_ghost_kinematics();
-  if (nlist_.builds() > 0 && !nlist_.needs_rebuild(p.x, p.h)) return;
+  bool rebuild = nlist_.builds() == 0 || nlist_.needs_rebuild(p.x, p.h);
+  if (distributed()) rebuild = comm_->any(rebuild);  // every rank rebuilds together
+  if (!rebuild) return;
   // A run gone wrong (or a state loaded from a crafted checkpoint: fuzz_checkpoint) stops as a
   // numerical error naming the particles (a non-finite position, h <= 0), not as a failed sort
   // or list build.
   check_state(time);
-  // Re-sort along a Morton curve from time to time (memory locality), then ghosts and lists.
+  drop_halo();
+  // Re-sort along a Morton curve from time to time (memory locality; in a distributed run the
+  // particles move to the rank that owns their new place), then halo, ghosts and lists.
   if (rebuilds_since_sort_ == 0 || rebuilds_since_sort_ >= static_cast<size_t>(opt_.sort_interval)) {
-    p.resize(p.n_real);
-    double hmean = 0.0;
-    for (size_t i = 0; i < p.n_real; ++i) hmean += p.h[i];
-    hmean = p.n_real ? hmean / p.n_real : 1.0;
-    if (!(std::isfinite(hmean) && hmean > 0.0))  // each h is finite and positive; their sum overflowed
-      throw NumericalError("SPH particles", time,
-                           fmt::format("mean smoothing length {:.6g} m is not finite and positive", hmean));
-    std::vector<Vec<D>> xr(p.x.begin(), p.x.begin() + p.n_real);
-    const auto perm = morton_order<D>(xr, Kernel<D>::kSupport * hmean);
-    p.permute(perm);
+    sort_particles(time);
     // art_stress_ needs no reordering: update_materials recomputes it before the forces use it.
     rebuilds_since_sort_ = 0;
   }
   ++rebuilds_since_sort_;
+  if (distributed()) build_halo();
   rebuild_ghosts();
   art_stress_.resize(p.size());
   nlist_.build(p.x, p.h, p.n_real);
 }
-
 
 template <int D>
 void SphSystem<D>::finish_forces(double dt) {
@@ -132,11 +133,10 @@ void SphSystem<D>::finish_forces(double dt) {
 
 template <int D>
 void SphSystem<D>::update_materials(double dt, double time) {
-  const size_t n = p.n_real;
   const bool averaged = opt_.tension_average && dt > 0.0;
   if (averaged) tension_pressure_average();
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     PointState st = p.pt.gather(i);
     StepInput in{p.L[i], dt, p.h[i]};
     if (averaged) in.p_tension = p_tension_[i];
@@ -145,6 +145,7 @@ void SphSystem<D>::update_materials(double dt, double time) {
     p.pt.scatter(i, st);
   }
   check_state(time);
+  exchange_halo();  // the forces read the partners' new stress
   if (any_art_stress_) compute_artificial_stress();
   refresh_ghost_state();
 }
@@ -160,10 +161,10 @@ double SphSystem<D>::sound_step(size_t i) const {
 
 template <int D>
 void SphSystem<D>::stable_dt(StepLimit& limit) const {
-  const size_t n = p.n_real;
+  const size_t n = own1_;
   // Threads take contiguous blocks; each keeps its first smallest dt, and the blocks are then
   // compared in order, so the winner (smallest dt, smallest index among equals) is the one of a
-  // serial loop.
+  // serial loop. Across ranks the lowest rank among equals wins: the one earlier in the order.
   double best = limit.dt;
   size_t who = n;
 #pragma omp parallel
@@ -171,7 +172,7 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
     double tbest = limit.dt;
     size_t twho = n;
 #pragma omp for schedule(static) nowait
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = own0_; i < n; ++i) {
       if (p.pt.status[i] & kEroded) continue;
       double dt = sound_step(i);
       const double amag = norm(p.a[i]);
@@ -185,35 +186,60 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
 #pragma omp critical(sph_stable_dt)
     if (twho < n && (tbest < best || (tbest == best && twho < who))) { best = tbest; who = twho; }
   }
-  if (who < n) limit.consider_lazy(best, [&] { return describe(who); }, who);
+  if (!distributed()) {
+    if (who < n) limit.consider_lazy(best, [&] { return describe(who); }, who);
+    return;
+  }
+  const Comm::MinLoc g = comm_->min_loc(who < n ? best : std::numeric_limits<double>::infinity());
+  if (!(g.value < limit.dt)) return;
+  // The winner's label, from the rank that holds it (its index means nothing elsewhere).
+  std::vector<uint8_t> label;
+  if (comm_->rank() == g.rank) {
+    const std::string s = describe(who);
+    label.assign(s.begin(), s.end());
+  }
+  comm_->broadcast(label, g.rank);
+  limit.consider(g.value, std::string(label.begin(), label.end()), comm_->rank() == g.rank ? who : StepLimit::npos);
 }
 
 template <int D>
 double SphSystem<D>::solid_stable_dt() const {
   double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < p.n_real; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     if ((p.pt.status[i] & kEroded) || !strength_[p.material[i]]) continue;
     best = std::min(best, sound_step(i));
   }
-  return best;
+  return distributed() ? comm_->min(best) : best;
 }
 
 template <int D>
 EnergyReport SphSystem<D>::energy() const {
-  EnergyReport e;
-  for (size_t i = 0; i < p.n_real; ++i) {
+  // Exact sums: the same bits whatever the order and the number of ranks (core/exact_sum.hpp).
+  ExactSum kin, in, er;
+  for (size_t i = own0_; i < own1_; ++i) {
     const double k = 0.5 * p.m[i] * norm2(p.v[i]);
     const double u = p.m[i] * p.pt.e[i];
-    if (p.pt.status[i] & kEroded) e.eroded += k + u;
-    else { e.kinetic += k; e.internal += u; }
+    if (p.pt.status[i] & kEroded) { er.add(k); er.add(u); }
+    else { kin.add(k); in.add(u); }
   }
+  if (distributed()) { comm_->sum(kin); comm_->sum(in); comm_->sum(er); }
+  EnergyReport e;
+  e.kinetic = kin.value();
+  e.internal = in.value();
+  e.eroded = er.value();
   return e;
 }
 
 template <int D>
 Vec<D> SphSystem<D>::momentum() const {
+  std::array<ExactSum, D> s;
+  for (size_t i = own0_; i < own1_; ++i)
+    for (int d = 0; d < D; ++d) s[d].add(p.m[i] * p.v[i][d]);
   Vec<D> mom{};
-  for (size_t i = 0; i < p.n_real; ++i) mom += p.m[i] * p.v[i];
+  for (int d = 0; d < D; ++d) {
+    if (distributed()) comm_->sum(s[d]);
+    mom[d] = s[d].value();
+  }
   return mom;
 }
 
@@ -222,10 +248,9 @@ void SphSystem<D>::check_state(double time) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Every bad particle is counted; the message names the five worst (non-finite values first,
   // then the most negative density or h), the error itself the worst one.
-  const size_t n = p.n_real;
   BadPoints bad;
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = own0_; i < own1_; ++i) {
     const double rho = p.pt.rho[i], h = p.h[i];
     if (!(std::isfinite(rho) && rho > 0.0)) bad.offer(i, BadPoints::below_zero(rho), "density is not finite and positive");
     else if (!std::isfinite(p.pt.e[i])) bad.offer(i, kInf, "specific internal energy is not finite");
@@ -237,6 +262,10 @@ void SphSystem<D>::check_state(double time) const {
       if (!finite) bad.offer(i, kInf, "position or velocity is not finite");
     }
   }
+  // Distributed: every rank stops when one does (the others would wait for it in the next
+  // collective); the ranks with bad particles name them.
+  if (distributed() && comm_->any(!bad.empty()) && bad.empty())
+    throw NumericalError("SPH particles", time, "a particle on another rank failed (its message comes from that rank)");
   if (bad.empty()) return;
   auto state = [&](size_t i) {
     return fmt::format("rho = {:.6g}, e = {:.6g}, p = {:.6g}, h = {:.6g}", p.pt.rho[i], p.pt.e[i], p.pt.p[i], p.h[i]);

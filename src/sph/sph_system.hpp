@@ -12,6 +12,7 @@
 
 #include "materials/material.hpp"
 #include "neighbors/neighbor_list.hpp"
+#include "parallel/comm.hpp"
 #include "solver/body.hpp"
 #include "sph/kernels.hpp"
 #include "sph/particles.hpp"
@@ -54,6 +55,20 @@ class SphSystem final : public Body<D> {
   bool erode_point(size_t i, double time) override;
 
   Particles<D> p;
+
+  /// A distributed run (issue 15; sph/sph_domain.cpp): call before initialize(), on every rank
+  /// with the same particles. Each rank then owns a contiguous stretch of the particles' Morton
+  /// order, [own_begin(), own_end()) of its store; the real particles before and after it are
+  /// its halo, copies of the other ranks' particles within reach, refreshed every step. Every
+  /// sum a particle makes runs over the same partners in the same order as on one rank, so the
+  /// results are the same bits for any number of ranks.
+  void set_comm(const Comm& comm) { comm_ = &comm; }
+  bool distributed() const { return comm_ && comm_->distributed(); }
+  size_t own_begin() const { return own0_; }
+  size_t own_end() const { return own1_; }
+  /// Every rank's owned particles, in the global order, into `all` on rank `root` (untouched
+  /// elsewhere): what one rank would hold (real particles, no ghosts). Collective.
+  void gather(Particles<D>& all, int root = 0) const;
 
   const SphOptions& options() const { return opt_; }
   const Kernel<D>& kernel() const { return kernel_; }
@@ -104,6 +119,24 @@ class SphSystem final : public Body<D> {
   std::vector<double> rho_diff_;   // per real particle: density diffusion rate, kg/m3/s (delta-SPH)
   std::vector<double> p_tension_;  // per real particle: kernel-averaged pressure, Pa (sph.tension_average)
   bool any_art_stress_ = false;
+  // Distribution (sph_domain.cpp). Serial: [0, n_real) owned, no halo.
+  const Comm* comm_ = nullptr;
+  size_t own0_ = 0, own1_ = 0;          // owned real particles
+  bool spread_ = false;                 // the particles have been split among the ranks
+  bool halo_ready_ = false;             // the halo below is built
+  std::vector<std::vector<uint32_t>> halo_send_;  // per rank: my owned particles it holds as halo
+  std::vector<size_t> halo_start_, halo_count_;   // per rank: where its particles sit in my store
+  /// Morton re-sort (every sort_interval rebuilds): order keys from a grid over all particles,
+  /// sort by (key, id); distributed, the particles then move to the rank owning their key.
+  void sort_particles(double time);
+  /// Keep the halo out (owned real particles only, no ghosts).
+  void drop_halo();
+  /// Send every owned particle within reach of another rank's particles to it (after a sort or
+  /// a rebuild); the stores become [lower ranks' halo | owned | higher ranks' halo].
+  void build_halo();
+  /// The halo's copies refreshed from their owners (every array). Collective.
+  void exchange_halo();
+
   size_t rebuilds_since_sort_ = 0;
   std::vector<uint8_t> carried_;  // set_carried()
 

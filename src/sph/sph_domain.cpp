@@ -1,0 +1,348 @@
+// SphSystem: the particles' order and, in a distributed run, their split among MPI ranks
+// (issue 15; see sph_system.hpp, set_comm).
+//
+// Why the results are the same bits for any number of ranks: every pair sum of a particle runs
+// over its neighbour list in ascending store index, and the store index follows one global
+// order, the Morton key of the particle's cell at the last re-sort, then its id. A rank owns a
+// contiguous stretch of that order; its halo (the other ranks' particles within reach) sits
+// before and after it in the same order, so a particle's partners come in the order they have
+// on one rank. Mirror ghosts are made from the local particles with the global largest h, in
+// the serial loop order, so they are a subsequence of one rank's ghosts. Global sums go
+// through ExactSum, the step's minimum through an exact min.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "sph/sph_system.hpp"
+
+namespace bastion {
+
+namespace {
+
+/// Append rows of every per-particle array (count first) to out.
+template <int D>
+void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::vector<uint8_t>& out) {
+  auto& p = const_cast<Particles<D>&>(pc);  // for_each_array is shared with writers; nothing is changed here
+  const uint64_t n = count;
+  const size_t at = out.size();
+  out.resize(at + sizeof n);
+  std::memcpy(out.data() + at, &n, sizeof n);
+  p.for_each_array([&](auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    const size_t off = out.size();
+    out.resize(off + count * sizeof(T));
+    uint8_t* dst = out.data() + off;
+    for (size_t k = 0; k < count; ++k) std::memcpy(dst + k * sizeof(T), &v[rows[k]], sizeof(T));
+  });
+}
+
+/// Rows packed by pack_rows at in[pos] into p's slots [at, at + count); returns the count and
+/// advances pos. p must already hold at + count particles.
+template <int D>
+size_t unpack_rows(const std::vector<uint8_t>& in, size_t& pos, Particles<D>& p, size_t at) {
+  uint64_t n = 0;
+  std::memcpy(&n, in.data() + pos, sizeof n);
+  pos += sizeof n;
+  p.for_each_array([&](auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if (n) std::memcpy(static_cast<void*>(&v[at]), in.data() + pos, n * sizeof(T));
+    pos += n * sizeof(T);
+  });
+  return n;
+}
+
+template <int D>
+uint64_t packed_count(const std::vector<uint8_t>& in, size_t pos) {
+  uint64_t n = 0;
+  if (in.size() >= pos + sizeof n) std::memcpy(&n, in.data() + pos, sizeof n);
+  return n;
+}
+
+/// The blocks of pack_rows received from every rank, one after another (rank order).
+template <int D>
+Particles<D> concatenate(const std::vector<std::vector<uint8_t>>& blocks) {
+  size_t total = 0;
+  for (const auto& b : blocks) total += packed_count<D>(b, 0);
+  Particles<D> all;
+  all.resize(total);
+  all.n_real = total;
+  size_t at = 0;
+  for (const auto& b : blocks) {
+    size_t pos = 0;
+    at += unpack_rows(b, pos, all, at);
+  }
+  return all;
+}
+
+/// Keep only the real particles rows (in that order), no ghosts.
+template <int D>
+void keep_rows(Particles<D>& p, const std::vector<uint32_t>& rows) {
+  p.permute(rows);
+  p.n_real = rows.size();
+  p.resize(rows.size());
+}
+
+/// Indices of p's real particles in the order (order_key, id).
+template <int D>
+std::vector<uint32_t> key_order(const Particles<D>& p) {
+  std::vector<uint32_t> perm(p.n_real);
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::sort(perm.begin(), perm.end(), [&p](uint32_t a, uint32_t b) {
+    return p.order_key[a] != p.order_key[b] ? p.order_key[a] < p.order_key[b] : p.id[a] < p.id[b];
+  });
+  return perm;
+}
+
+struct Splitter {
+  uint64_t key;
+  uint32_t id;
+  bool operator<(const Splitter& o) const { return key != o.key ? key < o.key : id < o.id; }
+};
+
+}  // namespace
+
+template <int D>
+void SphSystem<D>::drop_halo() {
+  if (!halo_ready_) {
+    p.resize(p.n_real);
+    return;
+  }
+  std::vector<uint32_t> rows(own1_ - own0_);
+  std::iota(rows.begin(), rows.end(), static_cast<uint32_t>(own0_));
+  keep_rows(p, rows);
+  own0_ = 0;
+  own1_ = p.n_real;
+  halo_ready_ = false;
+}
+
+template <int D>
+void SphSystem<D>::sort_particles(double time) {
+  // p holds this rank's owned particles only (drop_halo), or every particle before the split.
+  const bool global = distributed() && spread_;
+  const size_t n = p.n_real;
+  ExactSum hsum;
+  for (size_t i = 0; i < n; ++i) hsum.add(p.h[i]);
+  uint64_t total = n;
+  Vec<D> lo = Vec<D>::constant(std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < n; ++i) lo = cwise_min(lo, p.x[i]);
+  if (global) {
+    comm_->sum(hsum);
+    total = comm_->sum(total);
+    for (int d = 0; d < D; ++d) lo[d] = comm_->min(lo[d]);
+  }
+  const double hmean = total ? hsum.value() / static_cast<double>(total) : 1.0;
+  if (!(std::isfinite(hmean) && hmean > 0.0))  // each h is finite and positive; their sum overflowed
+    throw NumericalError("SPH particles", time,
+                         fmt::format("mean smoothing length {:.6g} m is not finite and positive", hmean));
+  double extent = 0.0;
+  for (size_t i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) extent = std::max(extent, p.x[i][d] - lo[d]);
+  if (global) extent = comm_->max(extent);
+  if (total > 0) {
+    const MortonGrid<D> grid = morton_grid<D>(lo, extent, Kernel<D>::kSupport * hmean);
+#pragma omp parallel for schedule(static)
+    for (size_t i = 0; i < n; ++i) p.order_key[i] = grid.code(p.x[i]);
+  }
+  keep_rows(p, key_order(p));
+  own0_ = 0;
+  own1_ = p.n_real;
+  if (!distributed()) return;
+  const int P = comm_->size(), me = comm_->rank();
+  if (!spread_) {
+    // Every rank built every particle: each keeps its share of the order (equal counts).
+    const uint64_t N = p.n_real;
+    std::vector<uint32_t> rows;
+    for (uint64_t k = N * me / P; k < N * (me + 1) / P; ++k) rows.push_back(static_cast<uint32_t>(k));
+    keep_rows(p, rows);
+    own1_ = p.n_real;
+    spread_ = true;
+    return;
+  }
+  // Splitters from a sample of every rank's keys (the same data on every rank, so the same
+  // splitters): rank q takes the keys in [split[q-1], split[q]). The split changes the balance,
+  // never the results.
+  constexpr size_t kSamples = 64;
+  std::vector<uint8_t> mine;
+  auto put = [&mine](const void* v, size_t sz) {
+    const size_t at = mine.size();
+    mine.resize(at + sz);
+    std::memcpy(mine.data() + at, v, sz);
+  };
+  const uint64_t nn = n;
+  put(&nn, sizeof nn);
+  for (size_t k = 0; k < kSamples && n > 0; ++k) {
+    const size_t i = (2 * k + 1) * n / (2 * kSamples);
+    put(&p.order_key[i], sizeof(uint64_t));
+    put(&p.id[i], sizeof(uint32_t));
+  }
+  const auto all = comm_->allgather(mine);
+  struct Sample {
+    Splitter s;
+    double w;
+  };
+  std::vector<Sample> samples;
+  for (const auto& b : all) {
+    uint64_t cnt = 0;
+    std::memcpy(&cnt, b.data(), sizeof cnt);
+    const size_t ns = (b.size() - sizeof cnt) / (sizeof(uint64_t) + sizeof(uint32_t));
+    for (size_t k = 0; k < ns; ++k) {
+      Sample sm{};
+      std::memcpy(&sm.s.key, b.data() + sizeof cnt + k * 12, 8);
+      std::memcpy(&sm.s.id, b.data() + sizeof cnt + k * 12 + 8, 4);
+      sm.w = static_cast<double>(cnt) / static_cast<double>(ns);
+      samples.push_back(sm);
+    }
+  }
+  std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.s < b.s; });
+  double wsum = 0.0;
+  for (const auto& sm : samples) wsum += sm.w;
+  std::vector<Splitter> split;
+  double cum = 0.0;
+  size_t k = 0;
+  for (int q = 1; q < P; ++q) {
+    const double target = wsum * q / P;
+    while (k < samples.size() && cum + samples[k].w < target) cum += samples[k++].w;
+    split.push_back(k < samples.size() ? samples[k].s : Splitter{std::numeric_limits<uint64_t>::max(), UINT32_MAX});
+  }
+  std::vector<std::vector<uint32_t>> rows(P);
+  for (size_t i = 0; i < n; ++i) {
+    const Splitter s{p.order_key[i], p.id[i]};
+    const int q = static_cast<int>(std::upper_bound(split.begin(), split.end(), s) - split.begin());
+    rows[q].push_back(static_cast<uint32_t>(i));
+  }
+  std::vector<std::vector<uint8_t>> send(P);
+  for (int q = 0; q < P; ++q) pack_rows(p, rows[q].data(), rows[q].size(), send[q]);
+  Particles<D> next = concatenate<D>(comm_->alltoall(send));
+  keep_rows(next, key_order(next));
+  p = std::move(next);
+  own0_ = 0;
+  own1_ = p.n_real;
+}
+
+template <int D>
+void SphSystem<D>::build_halo() {
+  // p: owned particles only, in order. Each rank's box and largest h; an owned particle goes
+  // to every rank whose box it is within pair reach of (the pair rule of the neighbour list,
+  // with the receiver's largest h): every partner of every owned particle is then local, and so
+  // is every source of a mirror ghost a partner could be (a mirror image is never nearer than
+  // its source to a point on the same side of the plane).
+  const int P = comm_->size(), me = comm_->rank();
+  const size_t n = p.n_real;
+  std::vector<double> box(2 * D + 1);
+  for (int d = 0; d < D; ++d) {
+    box[d] = std::numeric_limits<double>::infinity();
+    box[D + d] = -std::numeric_limits<double>::infinity();
+  }
+  box[2 * D] = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) {
+      box[d] = std::min(box[d], p.x[i][d]);
+      box[D + d] = std::max(box[D + d], p.x[i][d]);
+    }
+    box[2 * D] = std::max(box[2 * D], p.h[i]);
+  }
+  std::vector<uint8_t> mine(box.size() * sizeof(double));
+  std::memcpy(mine.data(), box.data(), mine.size());
+  const auto boxes = comm_->allgather(mine);
+  const double reach_factor = nlist_.kappa() * 0.5 * (1.0 + nlist_.skin()) * (1.0 + 1e-9);
+  halo_send_.assign(P, {});
+  for (int q = 0; q < P; ++q) {
+    if (q == me) continue;
+    std::vector<double> b(2 * D + 1);
+    std::memcpy(b.data(), boxes[q].data(), b.size() * sizeof(double));
+    if (!(b[0] <= b[D])) continue;  // rank q owns no particle
+    for (size_t i = 0; i < n; ++i) {
+      double d2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        const double out = std::max({0.0, b[d] - p.x[i][d], p.x[i][d] - b[D + d]});
+        d2 += out * out;
+      }
+      const double reach = reach_factor * (p.h[i] + b[2 * D]);
+      if (d2 < reach * reach) halo_send_[q].push_back(static_cast<uint32_t>(i));
+    }
+  }
+  std::vector<std::vector<uint8_t>> send(P);
+  for (int q = 0; q < P; ++q) pack_rows(p, halo_send_[q].data(), halo_send_[q].size(), send[q]);
+  const auto recv = comm_->alltoall(send);
+  // New store: [ranks below | owned | ranks above], each block in its owner's order.
+  halo_start_.assign(P, 0);
+  halo_count_.assign(P, 0);
+  size_t total = 0;
+  for (int q = 0; q < P; ++q) {
+    halo_count_[q] = q == me ? n : packed_count<D>(recv[q], 0);
+    halo_start_[q] = total;
+    total += halo_count_[q];
+  }
+  Particles<D> next;
+  next.resize(total);
+  next.n_real = total;
+  for (int q = 0; q < P; ++q) {
+    size_t pos = 0;
+    if (q == me) {
+      std::vector<uint32_t> rows(n);
+      std::iota(rows.begin(), rows.end(), 0u);
+      std::vector<uint8_t> own;
+      pack_rows(p, rows.data(), n, own);
+      unpack_rows(own, pos, next, halo_start_[q]);
+    } else {
+      unpack_rows(recv[q], pos, next, halo_start_[q]);
+    }
+  }
+  p = std::move(next);
+  own0_ = halo_start_[me];
+  own1_ = own0_ + n;
+  for (auto& rows : halo_send_)
+    for (auto& i : rows) i += static_cast<uint32_t>(own0_);
+  halo_ready_ = true;
+}
+
+template <int D>
+void SphSystem<D>::exchange_halo() {
+  if (!halo_ready_) return;
+  const int P = comm_->size(), me = comm_->rank();
+  std::vector<std::vector<uint8_t>> send(P);
+  for (int q = 0; q < P; ++q) pack_rows(p, halo_send_[q].data(), halo_send_[q].size(), send[q]);
+  const auto recv = comm_->alltoall(send);
+  for (int q = 0; q < P; ++q) {
+    if (q == me) continue;
+    size_t pos = 0;
+    if (packed_count<D>(recv[q], 0) != halo_count_[q])
+      throw std::logic_error(fmt::format("halo from rank {}: {} particles, {} expected", q, packed_count<D>(recv[q], 0),
+                                         halo_count_[q]));
+    unpack_rows(recv[q], pos, p, halo_start_[q]);
+  }
+}
+
+template <int D>
+void SphSystem<D>::gather(Particles<D>& all, int root) const {
+  std::vector<uint32_t> rows(own1_ - own0_);
+  std::iota(rows.begin(), rows.end(), static_cast<uint32_t>(own0_));
+  if (!distributed()) {
+    all = p;
+    keep_rows(all, rows);
+    return;
+  }
+  const int P = comm_->size();
+  std::vector<std::vector<uint8_t>> send(P);
+  pack_rows(p, rows.data(), rows.size(), send[root]);
+  const auto recv = comm_->alltoall(send);
+  if (comm_->rank() == root) all = concatenate<D>(recv);
+}
+
+#define BASTION_SPH_DOMAIN(D)                                   \
+  template void SphSystem<D>::drop_halo();                      \
+  template void SphSystem<D>::sort_particles(double);           \
+  template void SphSystem<D>::build_halo();                     \
+  template void SphSystem<D>::exchange_halo();                  \
+  template void SphSystem<D>::gather(Particles<D>&, int) const;
+BASTION_SPH_DOMAIN(1)
+BASTION_SPH_DOMAIN(2)
+BASTION_SPH_DOMAIN(3)
+#undef BASTION_SPH_DOMAIN
+
+}  // namespace bastion
