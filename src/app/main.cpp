@@ -24,13 +24,12 @@ int launcher_ranks() {
   return 1;
 }
 
-/// `bastion run` on several ranks: refused until the run command's output and checkpoints are
-/// distributed (the SPH solver is: tests/mpi). Without MPI in this build, N copies would each
-/// run the whole model into the same folder. Returns the exit code, or -1 to go on.
+/// Several ranks: only `bastion run` is distributed (it refuses what is not yet: run_command's
+/// distribute()). Without MPI in this build, N copies would each run the whole model into the
+/// same folder. Returns the exit code, or -1 to go on.
 int refuse_ranks(bool run_cmd) {
   const int ranks = bastion::Comm::built_with_mpi() ? bastion::Comm::world().size() : launcher_ranks();
   if (ranks < 2) return -1;
-  const bool root = bastion::Comm::world().rank() == 0;
   if (!bastion::Comm::built_with_mpi()) {
     if (run_cmd)
       fmt::print(stderr, "ERROR: bastion run started as one of {} ranks, but this bastion was built without MPI: each "
@@ -38,10 +37,9 @@ int refuse_ranks(bool run_cmd) {
                          "test-mpi` makes build-mpi/), or run it without mpirun.\n", ranks);
     return run_cmd ? bastion::exit_code::bad_input : -1;
   }
-  if (root)
-    fmt::print(stderr, "ERROR: distributed runs from the command line are not available yet ({} ranks): the SPH "
-                       "solver is distributed (docs/architecture.md, Distributed runs), the run command's output, "
-                       "checkpoints and the other bodies are not. Run with one rank.\n", ranks);
+  if (run_cmd) return -1;
+  if (bastion::Comm::world().rank() == 0)
+    fmt::print(stderr, "ERROR: only `bastion run` runs on several ranks ({} here); run this command on one.\n", ranks);
   return bastion::exit_code::bad_input;
 }
 

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 
@@ -18,6 +19,7 @@
 #include "app/stop_signals.hpp"
 #include "bastion_version.hpp"
 #include "core/error.hpp"
+#include "explosive/burn.hpp"
 #include "io/checkpoint.hpp"
 #include "io/rigid_history.hpp"
 #include "io/overrides.hpp"
@@ -25,15 +27,47 @@
 #include "io/run_output.hpp"
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
+#include "parallel/comm.hpp"
 
 namespace bastion {
 
 namespace {
 
+/// What a distributed run takes (issue 15, first stages: SPH particles, their symmetry planes,
+/// deposits and the crater and fragment measures); the rest is refused before any output.
+template <int D>
+void distribute(Model<D>& model, const RunArgs& args) {
+  auto& sim = *model.sim;
+  auto refuse = [&](const std::string& key, const std::string& what) {
+    throw InputError(SourceLoc{args.scenario}, key,
+                     fmt::format("{} in a distributed run are not available yet: run it on one rank", what));
+  };
+  if (!args.restart.empty()) refuse("--restart", "restarts");
+  if (!sim.sph) refuse("bodies", "models without SPH particles");
+  if (!sim.other_bodies.empty())
+    refuse("parts", fmt::format("FE parts and rigid bodies ({})", sim.other_bodies[0]->name()));
+  // A programmed burn is per particle, by id (each rank keeps the whole table of lighting
+  // times): it runs on whatever particles a rank holds.
+  for (const auto& i : sim.interactions)
+    if (!dynamic_cast<const ProgrammedBurn<D>*>(i.get()))
+      refuse("boundaries", fmt::format("interactions such as contacts, ties, gravity and boundaries other than symmetry "
+                                       "planes ({})", i->name()));
+  if (!model.gauges.empty() || !model.fe_gauges.empty()) refuse("gauges", "gauges");
+  if (model.culvert) refuse("culvert", "culvert measures");
+  if (sim.run.dt_floor_action == RunControls::DtFloorAction::Erode) refuse("run.min_time_step_action", "erosion at the time-step floor");
+  sim.sph->set_comm(Comm::world());
+  sim.run.checkpoint = false;
+}
+
 template <int D>
 int run_dim(const Params& root, const RunArgs& args) {
   Model<D> model = build_model<D>(root);  // all input errors surface here, before any output
   auto& sim = *model.sim;
+  // A distributed run (mpirun, -DBASTION_MPI=ON): every rank built the same model; rank 0
+  // writes every file, from every rank's particles gathered in the global order.
+  const Comm& comm = Comm::world();
+  const bool dist = comm.distributed(), lead = comm.rank() == 0;
+  if (dist) distribute(model, args);
   // The scenario as run: its values with the --set overrides (io/checkpoint.hpp scenario_hash).
   const uint64_t hash = scenario_hash(root);
   const bool resuming = !args.restart.empty();
@@ -49,10 +83,15 @@ int run_dim(const Params& root, const RunArgs& args) {
     restore_model_state(*reader, model, loop, args.restart);
   }
   // A new run replaces an earlier run's folder (io/results_folder.hpp); a restart continues it.
-  std::string aside = resuming ? "" : set_aside_previous_results(args.out_dir, args.scenario);
-  std::filesystem::create_directories(args.out_dir);
-  Listing listing(args.out_dir + "/listing.txt", resuming);
+  std::string aside = resuming || !lead ? "" : set_aside_previous_results(args.out_dir, args.scenario);
+  if (lead) std::filesystem::create_directories(args.out_dir);
+  // The other ranks' listing is silent: they go through every line (and every collective in
+  // its arguments) and write nothing.
+  auto listing_file = lead ? std::make_unique<Listing>(args.out_dir + "/listing.txt", resuming) : std::make_unique<Listing>();
+  Listing& listing = *listing_file;
   listing.line(fmt::format("bastion {} run {}", BASTION_VERSION, args.scenario));
+  if (dist)
+    listing.line(fmt::format("distributed over {} ranks (MPI): rank 0 writes the output; no checkpoints", comm.size()));
   if (resuming)
     listing.line(fmt::format("restart from {} at t = {:.6e} s, cycle {}", args.restart, sim.time, sim.cycle));
   for (const auto& s : args.sets) listing.line(fmt::format("override --set {}", s));
@@ -75,53 +114,67 @@ int run_dim(const Params& root, const RunArgs& args) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  RunOutput<D> out(args.out_dir, model, listing, resuming);
+  std::unique_ptr<RunOutput<D>> out_file;
+  if (lead) out_file = std::make_unique<RunOutput<D>>(args.out_dir, model, listing, resuming);
+  // Every output goes through here: collective (the particles gathered on rank 0), written by rank 0.
+  auto output = [&](auto&& write) {
+    std::optional<typename SphSystem<D>::AllParticles> all;
+    if (dist) all.emplace(*sim.sph);
+    if (lead) write(*out_file);
+  };
   if (resuming) {
-    out.visit_state(*reader);
+    out_file->visit_state(*reader);
     if (!reader->at_end())
       throw InputError(SourceLoc{args.restart}, "", "checkpoint refused: records left over (another model?)");
   }
-  out.set_estimates(scenario_estimates<D>(root, model));
+  if (lead) out_file->set_estimates(scenario_estimates<D>(root, model));
   const std::string ckpt_path = args.out_dir + "/checkpoint.bcp";
   // The checkpoint: model state, loop schedule, then the output folder's counters.
   auto save = [&](const std::string& path) {
     CheckpointWriter w;
     visit_model_state(w, model, loop);
-    out.visit_state(w);
+    out_file->visit_state(w);  // checkpoints: one rank (distribute() turns them off)
     write_checkpoint(path, D, hash, w.payload());
   };
   install_stop_signals();
   // A stop (energy limit, time-step floor, NaN or negative volume: solver/simulation.hpp)
   // writes the failed state first; a checkpoint writer would hook in here too.
-  sim.on_stop = [&](const NumericalError&) { out.write_last(); };
+  sim.on_stop = [&](const NumericalError&) { output([](RunOutput<D>& o) { o.write_last(); }); };
   sim.on_note = [&](const std::string& note) { listing.file_only(note); };
-  out.set_overrides(args.sets);
+  if (lead) out_file->set_overrides(args.sets);
+  auto history = [&] { output([](RunOutput<D>& o) { o.write_history(); }); };
+  auto fields = [&] { output([](RunOutput<D>& o) { o.write_fields(); }); };
+  auto summary = [&](bool ok, const std::string& why, double w) {
+    output([&](RunOutput<D>& o) { o.write_summary(ok, why, w); });
+  };
   try {
     if (!resuming) {
       sim.initialize();
-      out.write_history();
-      out.write_fields();
+      history();
+      fields();
       if (!aside.empty()) {  // the new run has its first output: the old one goes
         const std::string warn = remove_previous_results(aside);
         listing.file_only(warn.empty() ? fmt::format("replaced the earlier results in {}", args.out_dir) : "warning: " + warn);
         aside.clear();
       }
     }
-    Progress progress(sim.time, sim.cycle, sim.run.end_time, args.quiet);
+    Progress progress(sim.time, sim.cycle, sim.run.end_time, args.quiet || !lead);
     double err = sim.energy_error();  // the latest history row's, shown on the progress line
     const double eps_t = 1e-12 * sim.run.end_time;
     bool hist_now = true, fields_now = true;  // this state's rows / fields are written
     while (sim.time < sim.run.end_time - eps_t) {
-      if (const int sig = stop_signal()) {  // SIGINT / SIGTERM: last output, checkpoint, stop
+      // SIGINT / SIGTERM: last output, checkpoint, stop (every rank at the same cycle: a signal
+      // reaches the ranks at different times).
+      if (const int sig = dist ? static_cast<int>(comm.max(stop_signal())) : stop_signal()) {
         progress.finish();
         // The checkpoint first: a restart from it cuts the rows written below and writes the
         // frame again at its regular time, so its folder ends as the run straight through.
         if (sim.run.checkpoint) save(ckpt_path);
-        if (!hist_now) out.write_history();
-        if (!fields_now) out.write_fields();
+        if (!hist_now) history();
+        if (!fields_now) fields();
         const std::string msg = fmt::format("interrupted by {} at t = {:.6e} s, cycle {}", signal_name(sig), sim.time,
                                             sim.cycle);
-        out.write_summary(false, msg, wall());
+        summary(false, msg, wall());
         if (sim.run.checkpoint)
           listing.line(fmt::format("checkpoint {} (continue: bastion run {} --restart {})", ckpt_path, args.scenario,
                                    ckpt_path));
@@ -138,11 +191,11 @@ int run_dim(const Params& root, const RunArgs& args) {
       hist_now = hist_due || field_due;
       fields_now = field_due;
       if (hist_due || field_due) {
-        out.write_history();
+        history();
         while (loop.next_hist <= sim.time + eps_t) loop.next_hist += std::max(sim.run.history_interval, eps_t);
       }
       if (field_due) {
-        out.write_fields();
+        fields();
         while (loop.next_field <= sim.time + eps_t)
           loop.next_field += sim.run.output_interval > 0 ? sim.run.output_interval : sim.run.end_time;
       }
@@ -161,25 +214,39 @@ int run_dim(const Params& root, const RunArgs& args) {
       progress.update(sim.time, sim.dt, sim.cycle, err);
     }
     progress.finish();
-    if (!hist_now) out.write_history();  // the end state's row, once
+    if (dist) {  // each rank's share at the end (docs/validation.md, Distributed runs)
+      const auto st = sim.sph->domain_stats();
+      std::vector<uint8_t> mine(sizeof st);
+      std::memcpy(mine.data(), &st, sizeof st);
+      const auto all = comm.allgather(mine);
+      for (size_t r = 0; r < all.size(); ++r) {
+        typename SphSystem<D>::DomainStats q;
+        std::memcpy(&q, all[r].data(), sizeof q);
+        listing.line(fmt::format("rank {}: {} particles owned, {} halo copies ({:.3f} of owned), {} mirror ghosts, "
+                                 "{:.3g} MB sent per halo refresh (2 a step)",
+                                 r, q.owned, q.halo, q.owned ? double(q.halo) / double(q.owned) : 0.0, q.ghosts,
+                                 q.bytes_sent / 1e6));
+      }
+    }
+    if (!hist_now) history();  // the end state's row, once
     if (sim.run.checkpoint) save(ckpt_path);
     if (sim.dt_floor_erosions > 0)
       listing.line(fmt::format("{} points eroded by the time-step floor (each listed in listing.txt)", sim.dt_floor_erosions));
     const double w = wall();
-    out.write_summary(true, "", w);
+    summary(true, "", w);
     listing.line(fmt::format("{} cycles, t = {:.6e} s, wall {:.2f} s, energy error {:+.3e}", sim.cycle, sim.time, w,
                              sim.energy_error()));
     listing.line(fmt::format("results: {}/result.pvd (ParaView: File > Open, Apply)", args.out_dir));
     listing.line("NORMAL TERMINATION");
     return exit_code::ok;
   } catch (const NumericalError& e) {
-    fmt::print("\n");
+    if (lead) fmt::print("\n");
     listing.line(fmt::format("error: {}", e.what()));
     if (!aside.empty()) listing.line(fmt::format("the earlier results are kept in {}", aside));
     if (sim.dt_floor_erosions > 0)
       listing.line(fmt::format("{} points eroded by the time-step floor (each listed in listing.txt)", sim.dt_floor_erosions));
     try {
-      out.write_summary(false, e.what(), wall());
+      summary(false, e.what(), wall());
     } catch (const OutputError& w) {
       listing.line(fmt::format("warning: {}", w.what()));
     }
@@ -197,13 +264,15 @@ int run_dim(const Params& root, const RunArgs& args) {
     return exit_code::numerical;
   } catch (const OutputError& e) {
     // Disk full or a size limit: what was written before is complete (io/run_output.hpp).
+    // Only rank 0 writes, so only it is here: no gather for the summary (the others wait).
     fmt::print("\n");
     try {
-      out.write_summary(false, e.what(), wall());
+      if (!dist) summary(false, e.what(), wall());
     } catch (const OutputError&) {
     }
     if (!aside.empty()) listing.line(fmt::format("the earlier results are kept in {}", aside));
     listing.line(fmt::format("ERROR TERMINATION: output: {}", e.what()));
+    if (dist) comm.abort(exit_code::output);  // the other ranks wait in the next gather
     return exit_code::output;
   }
 }
@@ -327,25 +396,35 @@ namespace {
 /// written (disk full), 1 anything else.
 template <class F>
 int guarded(const std::string& scenario, const std::vector<std::string>& sets, const char* numerical_prefix, F&& body) {
+  // Distributed: every rank reads the same input and stops at the same collective check, so an
+  // input error is rank 0's to print and a numerical one each rank's (the rank that holds the bad
+  // particle names it); an error only one rank can meet (its output, an unexpected exception)
+  // would leave the others waiting, so it stops them all.
+  const Comm& comm = Comm::world();
+  const std::string rank = comm.distributed() ? fmt::format("rank {}: ", comm.rank()) : "";
+  auto alone = [&](int code) {
+    if (comm.distributed()) comm.abort(code);
+    return code;
+  };
   try {
     Params root = read_toml_params(scenario);
     apply_overrides(root, sets);  // --set KEY=VALUE; unknown keys fail in build_model's finish()
     return body(root, read_header(root).dimension);
   } catch (const InputError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    if (comm.rank() == 0) fmt::print(stderr, "error: {}\n", e.what());
     return exit_code::bad_input;
   } catch (const NumericalError& e) {
-    fmt::print(stderr, "{}{}\n", numerical_prefix, e.what());
+    fmt::print(stderr, "{}{}{}\n", rank, numerical_prefix, e.what());
     return exit_code::numerical;
   } catch (const OutputError& e) {
-    fmt::print(stderr, "ERROR TERMINATION: output: {}\n", e.what());
-    return exit_code::output;
+    fmt::print(stderr, "{}ERROR TERMINATION: output: {}\n", rank, e.what());
+    return alone(exit_code::output);
   } catch (const std::filesystem::filesystem_error& e) {  // --out cannot be created
-    fmt::print(stderr, "ERROR TERMINATION: output: {}\n", e.what());
-    return exit_code::output;
+    fmt::print(stderr, "{}ERROR TERMINATION: output: {}\n", rank, e.what());
+    return alone(exit_code::output);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return exit_code::other;
+    fmt::print(stderr, "{}error: {}\n", rank, e.what());
+    return alone(exit_code::other);
   }
 }
 }  // namespace

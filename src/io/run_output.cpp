@@ -26,6 +26,7 @@ Listing::~Listing() {
   if (f_) std::fclose(f_);
 }
 void Listing::line(const std::string& text) {
+  if (path_.empty()) return;  // silent
   std::fputs((text + "\n").c_str(), stdout);
   std::fflush(stdout);
   file_only(text);
@@ -395,6 +396,8 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   j["cycles"] = sim.cycle;
   j["end_time_s"] = sim.time;
   j["wall_time_s"] = wall_s;
+  // MPI ranks of the run (1 without); the figures below are of the whole model.
+  j["ranks"] = sim.sph && sim.sph->comm() ? sim.sph->comm()->size() : 1;
   j["particles"] = sim.sph ? sim.sph->p.n_real : 0;
   const EnergyReport e = sim.energy();
   j["energy"] = {{"initial_J", sim.initial_energy()}, {"kinetic_J", e.kinetic},  {"internal_J", e.internal},

@@ -28,6 +28,8 @@ class Listing {
  public:
   /// append: continue the listing of a restarted run.
   explicit Listing(const std::string& path, bool append = false);
+  /// A listing that writes and prints nothing (the ranks of a distributed run but rank 0).
+  Listing() = default;
   Listing(const Listing&) = delete;
   Listing& operator=(const Listing&) = delete;
   ~Listing();

@@ -334,12 +334,49 @@ void SphSystem<D>::gather(Particles<D>& all, int root) const {
   if (comm_->rank() == root) all = concatenate<D>(recv);
 }
 
+template <int D>
+typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const {
+  DomainStats st;
+  st.owned = own1_ - own0_;
+  st.halo = p.n_real - st.owned;
+  st.ghosts = p.size() - p.n_real;
+  size_t record = 0;  // bytes of one particle's record
+  const_cast<Particles<D>&>(p).for_each_array([&record](auto& v) { record += sizeof(v[0]); });
+  for (const auto& rows : halo_send_) st.bytes_sent += rows.size() * record + sizeof(uint64_t);
+  return st;
+}
+
+template <int D>
+SphSystem<D>::AllParticles::AllParticles(SphSystem& s, int root) : s_(s) {
+  if (!s.distributed()) return;  // one rank: the store already holds every particle
+  s.gather(kept_, root);
+  if (s.comm_->rank() != root) return;
+  std::swap(s.p, kept_);
+  own0_ = s.own0_;
+  own1_ = s.own1_;
+  s.own0_ = 0;
+  s.own1_ = s.p.n_real;
+  s.all_view_ = true;
+  swapped_ = true;
+}
+
+template <int D>
+SphSystem<D>::AllParticles::~AllParticles() {
+  if (!swapped_) return;
+  std::swap(s_.p, kept_);
+  s_.own0_ = own0_;
+  s_.own1_ = own1_;
+  s_.all_view_ = false;
+}
+
 #define BASTION_SPH_DOMAIN(D)                                   \
   template void SphSystem<D>::drop_halo();                      \
   template void SphSystem<D>::sort_particles(double);           \
   template void SphSystem<D>::build_halo();                     \
   template void SphSystem<D>::exchange_halo();                  \
-  template void SphSystem<D>::gather(Particles<D>&, int) const;
+  template void SphSystem<D>::gather(Particles<D>&, int) const;  \
+  template class SphSystem<D>::AllParticles;                      \
+  template typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const;
 BASTION_SPH_DOMAIN(1)
 BASTION_SPH_DOMAIN(2)
 BASTION_SPH_DOMAIN(3)

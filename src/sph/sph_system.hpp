@@ -63,12 +63,36 @@ class SphSystem final : public Body<D> {
   /// sum a particle makes runs over the same partners in the same order as on one rank, so the
   /// results are the same bits for any number of ranks.
   void set_comm(const Comm& comm) { comm_ = &comm; }
-  bool distributed() const { return comm_ && comm_->distributed(); }
+  bool distributed() const { return comm_ && comm_->distributed() && !all_view_; }
+  const Comm* comm() const { return comm_; }
   size_t own_begin() const { return own0_; }
   size_t own_end() const { return own1_; }
+  /// This rank's share: owned particles, halo copies, mirror ghosts, and the bytes it sends in
+  /// one halo refresh (two a step). Serial: every particle owned, no halo.
+  struct DomainStats {
+    uint64_t owned = 0, halo = 0, ghosts = 0, bytes_sent = 0;
+  };
+  DomainStats domain_stats() const;
   /// Every rank's owned particles, in the global order, into `all` on rank `root` (untouched
   /// elsewhere): what one rank would hold (real particles, no ghosts). Collective.
   void gather(Particles<D>& all, int root = 0) const;
+  /// While alive, rank `root`'s store holds every particle in the global order, as one rank's
+  /// would (real particles, no ghosts), and its sums are local: the writers of io/ see what a
+  /// one-rank run shows them, so the files are the same bytes. Other ranks are unchanged.
+  /// Collective (every rank makes one); not to be nested, no step taken meanwhile.
+  class AllParticles {
+   public:
+    explicit AllParticles(SphSystem& s, int root = 0);
+    ~AllParticles();
+    AllParticles(const AllParticles&) = delete;
+    AllParticles& operator=(const AllParticles&) = delete;
+
+   private:
+    SphSystem& s_;
+    bool swapped_ = false;
+    Particles<D> kept_;
+    size_t own0_ = 0, own1_ = 0;
+  };
 
   const SphOptions& options() const { return opt_; }
   const Kernel<D>& kernel() const { return kernel_; }
@@ -124,6 +148,7 @@ class SphSystem final : public Body<D> {
   size_t own0_ = 0, own1_ = 0;          // owned real particles
   bool spread_ = false;                 // the particles have been split among the ranks
   bool halo_ready_ = false;             // the halo below is built
+  bool all_view_ = false;               // an AllParticles holds every particle here
   std::vector<std::vector<uint32_t>> halo_send_;  // per rank: my owned particles it holds as halo
   std::vector<size_t> halo_start_, halo_count_;   // per rank: where its particles sit in my store
   /// Morton re-sort (every sort_interval rebuilds): order keys from a grid over all particles,

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# `mpirun -np N bastion run` (issue 15): the files of a distributed run are the same bytes as
+# one rank's (glstat, damage history, every .vtp frame, result.pvd; summary.json but for the
+# wall time, the speed and the rank count), for the quarter models of tests/data/mpi (2D, 3D,
+# a TNT charge with programmed burn) at 2 and 3 ranks. What is not distributed yet is refused
+# before anything is written; a stop (the energy limit) and SIGTERM end every rank at one
+# cycle, with the last output written and the reason in the summary.
+set -u
+bin=$(realpath "$1"); src=$(realpath "$2"); mpirun=$3
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+ranks() { local n=$1; shift; "$mpirun" -np "$n" --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE "$@"; }
+same_run() {  # same_run REF OTHER: every output file but listing and checkpoint, byte for byte
+  local ok=1
+  for f in $(cd "$1" && ls | grep -v '^listing.txt$\|^checkpoint.bcp$\|^summary.json$'); do
+    cmp -s "$1/$f" "$2/$f" || { bad "$2/$f differs from $1/$f"; ok=0; }
+  done
+  diff <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"ranks"' "$1/summary.json") \
+       <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"ranks"' "$2/summary.json") > /dev/null ||
+    { bad "$2/summary.json differs from $1's"; ok=0; }
+  [ $ok = 1 ] && echo "ok   $2: $(ls "$2" | wc -l) files, the same as one rank's"
+}
+for case in quarter-blast-2d:2,3 quarter-blast-3d:2 charge-2d:2,3; do
+  name=${case%%:*}
+  scen="$src/tests/data/mpi/$name.toml"
+  OMP_NUM_THREADS=1 "$bin" run "$scen" --out "$tmp/$name-1" --quiet > /dev/null || bad "$name on one rank"
+  for n in $(echo "${case#*:}" | tr , ' '); do
+    ranks $n "$bin" run "$scen" --out "$tmp/$name-$n" --quiet > "$tmp/$name-$n.log" 2>&1 ||
+      { bad "$name on $n ranks"; cat "$tmp/$name-$n.log"; }
+    grep -q '"ranks": '$n "$tmp/$name-$n/summary.json" || bad "$name-$n: summary.json has no ranks = $n"
+    same_run "$tmp/$name-1" "$tmp/$name-$n"
+  done
+done
+# Not distributed yet: refused (exit 2) with the key named, nothing written.
+for ex in sod rigid-impact tied-wave; do
+  ranks 2 "$bin" run "$src/examples/$ex.toml" --out "$tmp/refused-$ex" --quiet > "$tmp/r.log" 2>&1
+  rc=$?
+  if [ $rc -ne 0 ] && grep -q "in a distributed run are not available yet" "$tmp/r.log" && [ ! -e "$tmp/refused-$ex" ]; then
+    echo "ok   $ex refused: $(grep -m1 'not available yet' "$tmp/r.log" | cut -c1-110)"
+  else bad "$ex on 2 ranks: exit $rc, $(head -3 "$tmp/r.log")"; fi
+  [ "$(grep -c 'not available yet' "$tmp/r.log")" = 1 ] || bad "$ex: the refusal should be printed once"
+done
+# A stop: an energy limit far below the run's error stops every rank at the same cycle; rank 0
+# writes the last output and the summary says why.
+ranks 2 "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/stop" --quiet \
+  --set run.energy_error_limit=1e-9 > "$tmp/stop.log" 2>&1
+rc=$?
+if [ $rc -ne 0 ] && grep -q '"termination": "ERROR"' "$tmp/stop/summary.json" && grep -q 'ERROR TERMINATION' "$tmp/stop/listing.txt"; then
+  echo "ok   energy limit on 2 ranks: exit $rc, $(grep -m1 'ERROR TERMINATION' "$tmp/stop/listing.txt" | cut -c1-100)"
+else bad "stop on 2 ranks: exit $rc; $(tail -3 "$tmp/stop.log")"; fi
+# SIGTERM to mpirun reaches the ranks at different moments: they agree on the cycle to stop at,
+# rank 0 writes the last output and the summary says so.
+"$mpirun" -np 2 --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE \
+  "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/sig" --quiet --set run.end_time=1.0 > "$tmp/sig.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do [ -f "$tmp/sig/particles_0001.vtp" ] && break; sleep 0.2; done
+kill -TERM $pid
+wait $pid
+if grep -q '"error": "interrupted by SIGTERM' "$tmp/sig/summary.json" && grep -q 'ERROR TERMINATION: interrupted by SIGTERM' "$tmp/sig/listing.txt"; then
+  echo "ok   SIGTERM on 2 ranks: $(grep -m1 'interrupted by' "$tmp/sig/listing.txt" | cut -c1-90)"
+else bad "SIGTERM on 2 ranks: $(tail -3 "$tmp/sig.log")"; fi
+exit $fail
