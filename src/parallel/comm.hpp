@@ -43,7 +43,14 @@ class Comm {
   /// Every rank's bytes, indexed by rank.
   std::vector<std::vector<uint8_t>> allgather(const std::vector<uint8_t>& mine) const;
   /// send[q]: the bytes for rank q; returns recv[q]: the bytes from rank q.
-  std::vector<std::vector<uint8_t>> alltoall(const std::vector<std::vector<uint8_t>>& send) const;
+  std::vector<std::vector<uint8_t>> alltoall(const std::vector<std::vector<uint8_t>>& send) const {
+    std::vector<std::vector<uint8_t>> recv;
+    alltoall(send, recv);
+    return recv;
+  }
+  /// The same into recv, whose buffers keep their capacity from call to call (a halo refresh
+  /// every step would otherwise fault in fresh pages each time).
+  void alltoall(const std::vector<std::vector<uint8_t>>& send, std::vector<std::vector<uint8_t>>& recv) const;
   /// The root's bytes on every rank.
   void broadcast(std::vector<uint8_t>& bytes, int root) const;
   /// Stops every rank (a rank that cannot go on while the others wait in a collective).

@@ -86,16 +86,21 @@ Comm::MinLoc Comm::min_loc(double x) const {
 std::vector<std::vector<uint8_t>> Comm::allgather(const std::vector<uint8_t>& mine) const {
   if (size_ < 2) return {mine};
   std::vector<std::vector<uint8_t>> send(size_, mine);
-  return alltoall(send);
+  std::vector<std::vector<uint8_t>> recv;
+  alltoall(send, recv);
+  return recv;
 }
-std::vector<std::vector<uint8_t>> Comm::alltoall(const std::vector<std::vector<uint8_t>>& send) const {
-  if (size_ < 2) return send;
+void Comm::alltoall(const std::vector<std::vector<uint8_t>>& send, std::vector<std::vector<uint8_t>>& recv) const {
+  if (size_ < 2) {
+    recv = send;
+    return;
+  }
   // Counts first (as 64-bit: a halo of many particles can pass 2^31 bytes in all), then the
   // bytes by point-to-point messages, chunked below 2^31 bytes each.
   std::vector<uint64_t> scount(size_), rcount(size_);
   for (int q = 0; q < size_; ++q) scount[q] = send[q].size();
   check(MPI_Alltoall(scount.data(), 1, MPI_UINT64_T, rcount.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD), "alltoall counts");
-  std::vector<std::vector<uint8_t>> recv(size_);
+  recv.resize(size_);
   std::vector<MPI_Request> req;
   constexpr uint64_t kChunk = uint64_t{1} << 30;
   for (int q = 0; q < size_; ++q) {
@@ -113,7 +118,6 @@ std::vector<std::vector<uint8_t>> Comm::alltoall(const std::vector<std::vector<u
                       MPI_COMM_WORLD, &req.back()), "isend");
     }
   check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "waitall");
-  return recv;
 }
 void Comm::broadcast(std::vector<uint8_t>& bytes, int root) const {
   if (size_ < 2) return;

@@ -19,7 +19,9 @@ uint64_t Comm::sum(uint64_t x) const { return x; }
 void Comm::sum(ExactSum&) const {}
 Comm::MinLoc Comm::min_loc(double x) const { return {x, 0}; }
 std::vector<std::vector<uint8_t>> Comm::allgather(const std::vector<uint8_t>& mine) const { return {mine}; }
-std::vector<std::vector<uint8_t>> Comm::alltoall(const std::vector<std::vector<uint8_t>>& send) const { return send; }
+void Comm::alltoall(const std::vector<std::vector<uint8_t>>& send, std::vector<std::vector<uint8_t>>& recv) const {
+  recv = send;
+}
 void Comm::broadcast(std::vector<uint8_t>&, int) const {}
 void Comm::abort(int code) const { std::exit(code); }
 

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -24,20 +25,28 @@ namespace bastion {
 
 namespace {
 
-/// Append rows of every per-particle array (count first) to out.
+/// Bytes of one particle's record (every array's element).
+template <int D>
+size_t record_bytes(const Particles<D>& pc) {
+  size_t b = 0;
+  const_cast<Particles<D>&>(pc).for_each_array([&b](auto& v) { b += sizeof(v[0]); });
+  return b;
+}
+
+/// Append rows of every per-particle array (count first) to out: one resize, then copies.
 template <int D>
 void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::vector<uint8_t>& out) {
   auto& p = const_cast<Particles<D>&>(pc);  // for_each_array is shared with writers; nothing is changed here
   const uint64_t n = count;
-  const size_t at = out.size();
-  out.resize(at + sizeof n);
+  size_t at = out.size();
+  out.resize(at + sizeof n + count * record_bytes(pc));
   std::memcpy(out.data() + at, &n, sizeof n);
+  at += sizeof n;
   p.for_each_array([&](auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    const size_t off = out.size();
-    out.resize(off + count * sizeof(T));
-    uint8_t* dst = out.data() + off;
+    uint8_t* dst = out.data() + at;
     for (size_t k = 0; k < count; ++k) std::memcpy(dst + k * sizeof(T), &v[rows[k]], sizeof(T));
+    at += count * sizeof(T);
   });
 }
 
@@ -226,44 +235,54 @@ void SphSystem<D>::sort_particles(double time) {
 
 template <int D>
 void SphSystem<D>::build_halo() {
-  // p: owned particles only, in order. Each rank's box and largest h; an owned particle goes
-  // to every rank whose box it is within pair reach of (the pair rule of the neighbour list,
-  // with the receiver's largest h): every partner of every owned particle is then local, and so
-  // is every source of a mirror ghost a partner could be (a mirror image is never nearer than
-  // its source to a point on the same side of the plane).
+  // p: owned particles only, in order. Cells as wide as the largest pair reach of the whole run,
+  // kappa (1 + skin) h_max: the partners of a particle lie in its cell or the 3^D - 1 around
+  // it. Each rank lists the cells its particles occupy; an owned particle goes to every rank
+  // that occupies a cell next to its own. Every partner of every owned particle is then local,
+  // and so is every source of a mirror ghost a partner could be (a mirror image is never nearer
+  // than its source to a point on the same side of the plane). A rank's bounding box would not
+  // do: a stretch of the Morton curve can be spread wide, and the box took in a whole rank.
   const int P = comm_->size(), me = comm_->rank();
   const size_t n = p.n_real;
-  std::vector<double> box(2 * D + 1);
-  for (int d = 0; d < D; ++d) {
-    box[d] = std::numeric_limits<double>::infinity();
-    box[D + d] = -std::numeric_limits<double>::infinity();
-  }
-  box[2 * D] = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < D; ++d) {
-      box[d] = std::min(box[d], p.x[i][d]);
-      box[D + d] = std::max(box[D + d], p.x[i][d]);
-    }
-    box[2 * D] = std::max(box[2 * D], p.h[i]);
-  }
-  std::vector<uint8_t> mine(box.size() * sizeof(double));
-  std::memcpy(mine.data(), box.data(), mine.size());
-  const auto boxes = comm_->allgather(mine);
-  const double reach_factor = nlist_.kappa() * 0.5 * (1.0 + nlist_.skin()) * (1.0 + 1e-9);
+  double hmax = 0.0;
+  for (size_t i = 0; i < n; ++i) hmax = std::max(hmax, p.h[i]);
+  hmax = comm_->max(hmax);
+  const double cell = nlist_.kappa() * (1.0 + nlist_.skin()) * hmax * (1.0 + 1e-9);
+  using Cell = std::array<int64_t, D>;
+  auto cell_of = [cell](const Vec<D>& x) {
+    Cell c;
+    for (int d = 0; d < D; ++d) c[d] = static_cast<int64_t>(std::floor(x[d] / cell));
+    return c;
+  };
+  std::vector<Cell> mine_cells(n);
+  for (size_t i = 0; i < n; ++i) mine_cells[i] = cell_of(p.x[i]);
+  std::vector<Cell> occupied = mine_cells;
+  std::sort(occupied.begin(), occupied.end());
+  occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
+  std::vector<uint8_t> mine(occupied.size() * sizeof(Cell));
+  if (!occupied.empty()) std::memcpy(mine.data(), occupied.data(), mine.size());
+  const auto cells = comm_->allgather(mine);
   halo_send_.assign(P, {});
   for (int q = 0; q < P; ++q) {
     if (q == me) continue;
-    std::vector<double> b(2 * D + 1);
-    std::memcpy(b.data(), boxes[q].data(), b.size() * sizeof(double));
-    if (!(b[0] <= b[D])) continue;  // rank q owns no particle
+    std::vector<Cell> theirs(cells[q].size() / sizeof(Cell));
+    if (!theirs.empty()) std::memcpy(theirs.data(), cells[q].data(), theirs.size() * sizeof(Cell));
+    if (theirs.empty()) continue;  // rank q owns no particle
+    Cell lo = theirs.front(), hi = theirs.front();  // their cells' box: a cheap first test
+    for (const Cell& c : theirs)
+      for (int d = 0; d < D; ++d) { lo[d] = std::min(lo[d], c[d]); hi[d] = std::max(hi[d], c[d]); }
     for (size_t i = 0; i < n; ++i) {
-      double d2 = 0.0;
-      for (int d = 0; d < D; ++d) {
-        const double out = std::max({0.0, b[d] - p.x[i][d], p.x[i][d] - b[D + d]});
-        d2 += out * out;
+      const Cell& c = mine_cells[i];
+      bool near_box = true;
+      for (int d = 0; d < D; ++d) near_box = near_box && c[d] >= lo[d] - 1 && c[d] <= hi[d] + 1;
+      if (!near_box) continue;
+      bool near = false;
+      for (int k = 0; k < static_cast<int>(std::pow(3, D)) && !near; ++k) {
+        Cell nb = c;
+        for (int d = 0, r = k; d < D; ++d, r /= 3) nb[d] += r % 3 - 1;
+        near = std::binary_search(theirs.begin(), theirs.end(), nb);
       }
-      const double reach = reach_factor * (p.h[i] + b[2 * D]);
-      if (d2 < reach * reach) halo_send_[q].push_back(static_cast<uint32_t>(i));
+      if (near) halo_send_[q].push_back(static_cast<uint32_t>(i));
     }
   }
   std::vector<std::vector<uint8_t>> send(P);
@@ -305,9 +324,14 @@ template <int D>
 void SphSystem<D>::exchange_halo() {
   if (!halo_ready_) return;
   const int P = comm_->size(), me = comm_->rank();
-  std::vector<std::vector<uint8_t>> send(P);
-  for (int q = 0; q < P; ++q) pack_rows(p, halo_send_[q].data(), halo_send_[q].size(), send[q]);
-  const auto recv = comm_->alltoall(send);
+  auto& send = xsend_;
+  auto& recv = xrecv_;
+  send.resize(P);
+  for (int q = 0; q < P; ++q) {
+    send[q].clear();  // the capacity stays: no fresh pages each step
+    pack_rows(p, halo_send_[q].data(), halo_send_[q].size(), send[q]);
+  }
+  comm_->alltoall(send, recv);
   for (int q = 0; q < P; ++q) {
     if (q == me) continue;
     size_t pos = 0;
@@ -340,8 +364,7 @@ typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const {
   st.owned = own1_ - own0_;
   st.halo = p.n_real - st.owned;
   st.ghosts = p.size() - p.n_real;
-  size_t record = 0;  // bytes of one particle's record
-  const_cast<Particles<D>&>(p).for_each_array([&record](auto& v) { record += sizeof(v[0]); });
+  const size_t record = record_bytes(p);
   for (const auto& rows : halo_send_) st.bytes_sent += rows.size() * record + sizeof(uint64_t);
   return st;
 }

@@ -151,6 +151,7 @@ class SphSystem final : public Body<D> {
   bool all_view_ = false;               // an AllParticles holds every particle here
   std::vector<std::vector<uint32_t>> halo_send_;  // per rank: my owned particles it holds as halo
   std::vector<size_t> halo_start_, halo_count_;   // per rank: where its particles sit in my store
+  std::vector<std::vector<uint8_t>> xsend_, xrecv_;  // halo refresh buffers, kept between steps
   /// Morton re-sort (every sort_interval rebuilds): order keys from a grid over all particles,
   /// sort by (key, id); distributed, the particles then move to the rank owning their key.
   void sort_particles(double time);
