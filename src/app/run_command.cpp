@@ -90,8 +90,15 @@ int run_dim(const Params& root, const RunArgs& args) {
   auto listing_file = lead ? std::make_unique<Listing>(args.out_dir + "/listing.txt", resuming) : std::make_unique<Listing>();
   Listing& listing = *listing_file;
   listing.line(fmt::format("bastion {} run {}", BASTION_VERSION, args.scenario));
-  if (dist)
+  if (dist) {
     listing.line(fmt::format("distributed over {} ranks (MPI): rank 0 writes the output; no checkpoints", comm.size()));
+    // Below about 10^4 particles a rank the halo outweighs a rank's own work (docs/scaling.md).
+    const double per_rank = static_cast<double>(sim.sph->p.n_real) / comm.size();
+    if (per_rank < 1e4)
+      listing.line(fmt::format("warning: {} particles over {} ranks, {:.0f} a rank: below about 10^4 a rank the halo "
+                               "costs more than the rank's own particles; fewer ranks will run faster",
+                               sim.sph->p.n_real, comm.size(), per_rank));
+  }
   if (resuming)
     listing.line(fmt::format("restart from {} at t = {:.6e} s, cycle {}", args.restart, sim.time, sim.cycle));
   for (const auto& s : args.sets) listing.line(fmt::format("override --set {}", s));

@@ -32,6 +32,10 @@ for case in quarter-blast-2d:2,3 quarter-blast-3d:2 charge-2d:2,3; do
     same_run "$tmp/$name-1" "$tmp/$name-$n"
   done
 done
+# A model too small for its ranks runs, and says so.
+grep -q "warning: 900 particles over 3 ranks, 300 a rank" "$tmp/quarter-blast-2d-3/listing.txt" &&
+  echo "ok   $(grep -m1 'particles over 3 ranks' "$tmp/quarter-blast-2d-3/listing.txt" | cut -c1-100)" ||
+  bad "no warning for 900 particles over 3 ranks"
 # Not distributed yet: refused (exit 2) with the key named, nothing written.
 for ex in sod rigid-impact tied-wave; do
   ranks 2 "$bin" run "$src/examples/$ex.toml" --out "$tmp/refused-$ex" --quiet > "$tmp/r.log" 2>&1
