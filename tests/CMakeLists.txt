@@ -68,8 +68,10 @@ if(BASTION_MPI)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     add_dependencies(mpi_tests ${name})
     foreach(np 1 2 3)
+      # No single-copy (CMA) transfers between ranks: containers often forbid the ptrace they need.
       add_test(NAME ${name}_np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
-        --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE $<TARGET_FILE:${name}>)
+        --allow-run-as-root --mca btl_vader_single_copy_mechanism none
+        -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE $<TARGET_FILE:${name}>)
       set_tests_properties(${name}_np${np} PROPERTIES LABELS "mpi" TIMEOUT 600)
     endforeach()
   endforeach()

@@ -10,7 +10,9 @@ bin=$(realpath "$1"); src=$(realpath "$2"); mpirun=$3
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
-ranks() { local n=$1; shift; "$mpirun" -np "$n" --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE "$@"; }
+# No single-copy (CMA) transfers between ranks: containers often forbid the ptrace they need.
+mpi_opts=(--oversubscribe --allow-run-as-root --mca btl_vader_single_copy_mechanism none -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE)
+ranks() { local n=$1; shift; "$mpirun" -np "$n" "${mpi_opts[@]}" "$@"; }
 same_run() {  # same_run REF OTHER: every output file but listing and checkpoint, byte for byte
   local ok=1
   for f in $(cd "$1" && ls | grep -v '^listing.txt$\|^checkpoint.bcp$\|^summary.json$'); do
@@ -55,7 +57,7 @@ if [ $rc -ne 0 ] && grep -q '"termination": "ERROR"' "$tmp/stop/summary.json" &&
 else bad "stop on 2 ranks: exit $rc; $(tail -3 "$tmp/stop.log")"; fi
 # SIGTERM to mpirun reaches the ranks at different moments: they agree on the cycle to stop at,
 # rank 0 writes the last output and the summary says so.
-"$mpirun" -np 2 --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMP_WAIT_POLICY=PASSIVE \
+"$mpirun" -np 2 "${mpi_opts[@]}" \
   "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/sig" --quiet --set run.end_time=1.0 > "$tmp/sig.log" 2>&1 &
 pid=$!
 for _ in $(seq 1 100); do [ -f "$tmp/sig/particles_0001.vtp" ] && break; sleep 0.2; done
