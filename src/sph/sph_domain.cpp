@@ -157,10 +157,15 @@ void SphSystem<D>::sort_particles(double time) {
 #pragma omp parallel for schedule(static)
     for (size_t i = 0; i < n; ++i) p.order_key[i] = grid.code(p.x[i]);
   }
-  keep_rows(p, key_order(p));
+  const std::vector<uint32_t> perm = key_order(p);
+  keep_rows(p, perm);
   own0_ = 0;
   own1_ = p.n_real;
   if (!distributed()) return;
+  // Each particle's cost: 1 + its partners at the last build (prepare() kept it), in the new order.
+  std::vector<double> cost(n, 1.0);
+  if (cost_.size() == n)
+    for (size_t k = 0; k < n; ++k) cost[k] = 1.0 + cost_[perm[k]];
   const int P = comm_->size(), me = comm_->rank();
   if (!spread_) {
     // Every rank built every particle: each keeps its share of the order (equal counts).
@@ -173,21 +178,28 @@ void SphSystem<D>::sort_particles(double time) {
     return;
   }
   // Splitters from a sample of every rank's keys (the same data on every rank, so the same
-  // splitters): rank q takes the keys in [split[q-1], split[q]). The split changes the balance,
-  // never the results.
+  // splitters): rank q takes the keys in [split[q-1], split[q]). The samples are spaced by work
+  // (partners), so each rank gets an equal share of the pair sums, not of the particles: a rank
+  // beside a symmetry plane has the ghosts' pairs too. The split changes the balance, never the
+  // results.
   constexpr size_t kSamples = 64;
+  double total_cost = 0.0;
+  for (double c : cost) total_cost += c;
   std::vector<uint8_t> mine;
   auto put = [&mine](const void* v, size_t sz) {
     const size_t at = mine.size();
     mine.resize(at + sz);
     std::memcpy(mine.data() + at, v, sz);
   };
-  const uint64_t nn = n;
-  put(&nn, sizeof nn);
-  for (size_t k = 0; k < kSamples && n > 0; ++k) {
-    const size_t i = (2 * k + 1) * n / (2 * kSamples);
-    put(&p.order_key[i], sizeof(uint64_t));
-    put(&p.id[i], sizeof(uint32_t));
+  put(&total_cost, sizeof total_cost);
+  double run = 0.0;
+  for (size_t i = 0, k = 0; i < n && k < kSamples; ++i) {
+    run += cost[i];
+    while (k < kSamples && run >= (k + 0.5) * total_cost / kSamples) {  // the particle where the
+      put(&p.order_key[i], sizeof(uint64_t));                          // cost passes (k + 1/2) / S
+      put(&p.id[i], sizeof(uint32_t));
+      ++k;
+    }
   }
   const auto all = comm_->allgather(mine);
   struct Sample {
@@ -196,14 +208,14 @@ void SphSystem<D>::sort_particles(double time) {
   };
   std::vector<Sample> samples;
   for (const auto& b : all) {
-    uint64_t cnt = 0;
-    std::memcpy(&cnt, b.data(), sizeof cnt);
-    const size_t ns = (b.size() - sizeof cnt) / (sizeof(uint64_t) + sizeof(uint32_t));
+    double work = 0.0;  // the rank's total cost
+    std::memcpy(&work, b.data(), sizeof work);
+    const size_t ns = (b.size() - sizeof work) / (sizeof(uint64_t) + sizeof(uint32_t));
     for (size_t k = 0; k < ns; ++k) {
       Sample sm{};
-      std::memcpy(&sm.s.key, b.data() + sizeof cnt + k * 12, 8);
-      std::memcpy(&sm.s.id, b.data() + sizeof cnt + k * 12 + 8, 4);
-      sm.w = static_cast<double>(cnt) / static_cast<double>(ns);
+      std::memcpy(&sm.s.key, b.data() + sizeof work + k * 12, 8);
+      std::memcpy(&sm.s.id, b.data() + sizeof work + k * 12 + 8, 4);
+      sm.w = work / static_cast<double>(ns);
       samples.push_back(sm);
     }
   }

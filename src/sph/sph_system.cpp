@@ -105,6 +105,11 @@ void SphSystem<D>::prepare(double time) {
   // numerical error naming the particles (a non-finite position, h <= 0), not as a failed sort
   // or list build.
   check_state(time);
+  if (distributed()) {  // each owned particle's partners at the last build: the re-sort's work weights
+    cost_.resize(own1_ - own0_);
+    for (size_t i = own0_; i < own1_; ++i)
+      cost_[i - own0_] = i + 1 < nlist_.offsets().size() ? static_cast<uint32_t>(nlist_.neighbors(i).size()) : 0;
+  }
   drop_halo();
   // Re-sort along a Morton curve from time to time (memory locality; in a distributed run the
   // particles move to the rank that owns their new place), then halo, ghosts and lists.

@@ -152,6 +152,7 @@ class SphSystem final : public Body<D> {
   std::vector<std::vector<uint32_t>> halo_send_;  // per rank: my owned particles it holds as halo
   std::vector<size_t> halo_start_, halo_count_;   // per rank: where its particles sit in my store
   std::vector<std::vector<uint8_t>> xsend_, xrecv_;  // halo refresh buffers, kept between steps
+  std::vector<uint32_t> cost_;  // per owned particle: partners at the last build (the split's work)
   /// Morton re-sort (every sort_interval rebuilds): order keys from a grid over all particles,
   /// sort by (key, id); distributed, the particles then move to the rank owning their key.
   void sort_particles(double time);
