@@ -43,6 +43,7 @@ void distribute(Model<D>& model, const RunArgs& args) {
                      fmt::format("{} in a distributed run are not available yet: run it on one rank", what));
   };
   if (!args.restart.empty()) refuse("--restart", "restarts");
+  if (!model.start_notes.empty()) refuse("run.start_from", "starts from another run's state");
   if (!sim.sph) refuse("bodies", "models without SPH particles");
   if (!sim.other_bodies.empty())
     refuse("parts", fmt::format("FE parts and rigid bodies ({})", sim.other_bodies[0]->name()));

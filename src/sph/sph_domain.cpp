@@ -65,10 +65,10 @@ size_t unpack_rows(const std::vector<uint8_t>& in, size_t& pos, Particles<D>& p,
   return n;
 }
 
-template <int D>
-uint64_t packed_count(const std::vector<uint8_t>& in, size_t pos) {
+/// The particle count a pack_rows block starts with (0 for no block).
+uint64_t packed_count(const std::vector<uint8_t>& in) {
   uint64_t n = 0;
-  if (in.size() >= pos + sizeof n) std::memcpy(&n, in.data() + pos, sizeof n);
+  if (in.size() >= sizeof n) std::memcpy(&n, in.data(), sizeof n);
   return n;
 }
 
@@ -76,7 +76,7 @@ uint64_t packed_count(const std::vector<uint8_t>& in, size_t pos) {
 template <int D>
 Particles<D> concatenate(const std::vector<std::vector<uint8_t>>& blocks) {
   size_t total = 0;
-  for (const auto& b : blocks) total += packed_count<D>(b, 0);
+  for (const auto& b : blocks) total += packed_count(b);
   Particles<D> all;
   all.resize(total);
   all.n_real = total;
@@ -305,7 +305,7 @@ void SphSystem<D>::build_halo() {
   halo_count_.assign(P, 0);
   size_t total = 0;
   for (int q = 0; q < P; ++q) {
-    halo_count_[q] = q == me ? n : packed_count<D>(recv[q], 0);
+    halo_count_[q] = q == me ? n : packed_count(recv[q]);
     halo_start_[q] = total;
     total += halo_count_[q];
   }
@@ -347,8 +347,8 @@ void SphSystem<D>::exchange_halo() {
   for (int q = 0; q < P; ++q) {
     if (q == me) continue;
     size_t pos = 0;
-    if (packed_count<D>(recv[q], 0) != halo_count_[q])
-      throw std::logic_error(fmt::format("halo from rank {}: {} particles, {} expected", q, packed_count<D>(recv[q], 0),
+    if (packed_count(recv[q]) != halo_count_[q])
+      throw std::logic_error(fmt::format("halo from rank {}: {} particles, {} expected", q, packed_count(recv[q]),
                                          halo_count_[q]));
     unpack_rows(recv[q], pos, p, halo_start_[q]);
   }

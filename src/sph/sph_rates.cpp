@@ -35,7 +35,7 @@ void SphSystem<D>::rates(double dt) {
   RatesPacked* const pk = rpk_.data();
   pair_j_.resize(nlist_.pair_count());
   pair_f_.resize(nlist_.pair_count());
-  pair_n_.assign(n, 0);  // the halo's stay 0: their sums are their owners'
+  pair_n_.resize(n);  // read for owned particles only (the halo's sums are their owners')
   const uint32_t* const offs = nlist_.offsets().data();
   // Who takes part in this step's pair sums (rates and forces alike): the points not eroded
   // when the step's rates begin. A point that erodes in this step's material update still
@@ -182,7 +182,7 @@ void SphSystem<D>::fill_pair_cache() {
   const size_t n = p.n_real;
   pair_j_.resize(nlist_.pair_count());
   pair_f_.resize(nlist_.pair_count());
-  pair_n_.assign(n, 0);
+  pair_n_.resize(n);
   const uint32_t* const offs = nlist_.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {

@@ -63,8 +63,6 @@ void SphSystem<D>::initialize(double time) {
   }
   own0_ = 0;
   own1_ = p.n_real;
-  if (distributed() && !carried_.empty())
-    throw InputError(SourceLoc{}, "run.start_from", "a distributed run cannot start from another run's state yet");
   art_stress_.assign(p.n_real, Sym3{});
   as_on_.assign(p.n_real, 0);
   prepare(time);

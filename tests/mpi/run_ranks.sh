@@ -47,6 +47,12 @@ for ex in sod rigid-impact tied-wave; do
   else bad "$ex on 2 ranks: exit $rc, $(head -3 "$tmp/r.log")"; fi
   [ "$(grep -c 'not available yet' "$tmp/r.log")" = 1 ] || bad "$ex: the refusal should be printed once"
 done
+ranks 2 "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/refused-start" --quiet \
+  --set "run.start_from=$tmp/quarter-blast-2d-1/checkpoint.bcp" > "$tmp/r.log" 2>&1
+rc=$?
+if [ $rc -ne 0 ] && grep -q "key 'run.start_from'" "$tmp/r.log" && [ ! -e "$tmp/refused-start" ]; then
+  echo "ok   start_from refused: exit $rc, nothing written"
+else bad "start_from on 2 ranks: exit $rc, $(head -3 "$tmp/r.log")"; fi
 # A stop: an energy limit far below the run's error stops every rank at the same cycle; rank 0
 # writes the last output and the summary says why.
 ranks 2 "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/stop" --quiet \
