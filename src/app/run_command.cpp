@@ -34,7 +34,8 @@ namespace bastion {
 namespace {
 
 /// What a distributed run takes (issue 15, first stages: SPH particles, their symmetry planes,
-/// deposits and the crater and fragment measures); the rest is refused before any output.
+/// deposits, the crater and fragment measures, per-rank checkpoints and restart); the rest is
+/// refused before any output.
 template <int D>
 void distribute(Model<D>& model, const RunArgs& args) {
   auto& sim = *model.sim;
@@ -42,7 +43,6 @@ void distribute(Model<D>& model, const RunArgs& args) {
     throw InputError(SourceLoc{args.scenario}, key,
                      fmt::format("{} in a distributed run are not available yet: run it on one rank", what));
   };
-  if (!args.restart.empty()) refuse("--restart", "restarts");
   if (!model.start_notes.empty()) refuse("run.start_from", "starts from another run's state");
   if (!sim.sph) refuse("bodies", "models without SPH particles");
   if (!sim.other_bodies.empty())
@@ -57,7 +57,17 @@ void distribute(Model<D>& model, const RunArgs& args) {
   if (model.culvert) refuse("culvert", "culvert measures");
   if (sim.run.dt_floor_action == RunControls::DtFloorAction::Erode) refuse("run.min_time_step_action", "erosion at the time-step floor");
   sim.sph->set_comm(Comm::world());
-  sim.run.checkpoint = false;
+}
+
+/// A refusal some ranks met and others not (a rank's checkpoint file missing or corrupt): every
+/// rank throws the lowest such rank's, so all stop together and rank 0 prints it. `why`: this
+/// rank's message, empty if none. Collective.
+void agree_on_refusal(const Comm& comm, const std::string& why) {
+  if (!comm.distributed()) return;
+  const auto all = comm.allgather(std::vector<uint8_t>(why.begin(), why.end()));
+  for (size_t r = 0; r < all.size(); ++r)
+    if (!all[r].empty())
+      throw InputError(SourceLoc{fmt::format("rank {}", r)}, "", std::string(all[r].begin(), all[r].end()));
 }
 
 template <int D>
@@ -77,11 +87,39 @@ int run_dim(const Params& root, const RunArgs& args) {
   // output folder is touched: a refused file (exit 2) leaves every file as it was.
   std::optional<CheckpointFile> ckpt;
   std::optional<CheckpointReader> reader;
+  const std::string mine = rank_checkpoint_path(args.restart, comm.rank());
+  auto attempt = [&](auto&& part) {
+    std::string why;
+    try {
+      part();
+    } catch (const InputError& e) {
+      if (!dist) throw;
+      why = e.what();
+    }
+    agree_on_refusal(comm, why);
+  };
   if (resuming) {
-    ckpt = read_checkpoint(args.restart, D, hash, args.scenario);
+    // Distributed, each rank reads its own file (io/checkpoint.hpp rank_checkpoint_path); the
+    // ranks agree after each part that one of them alone can refuse, so a refusal anywhere
+    // stops them all before a collective or an output.
+    attempt([&] {
+      if (dist && comm.rank() > 0 && std::filesystem::exists(args.restart) && !std::filesystem::exists(mine))
+        throw InputError(SourceLoc{mine}, "--restart",
+                         fmt::format("checkpoint refused: no file for rank {} beside {}: the run that wrote it had "
+                                     "fewer ranks, and a restart takes the rank count of the run that wrote it",
+                                     comm.rank(), args.restart));
+      ckpt = read_checkpoint(mine, D, hash, args.scenario);
+    });
     sim.initialize();
-    reader.emplace(*ckpt);
-    restore_model_state(*reader, model, loop, args.restart);
+    attempt([&] {
+      reader.emplace(*ckpt);
+      restore_model_state(*reader, model, loop, mine);
+    });
+    // A run killed while its ranks renamed their files leaves files of two cycles.
+    if (dist && (comm.min(static_cast<double>(sim.cycle)) != comm.max(static_cast<double>(sim.cycle))))
+      throw InputError(SourceLoc{args.restart}, "--restart",
+                       fmt::format("checkpoint refused: the ranks' files are of different cycles (this rank's: {}); "
+                                   "a run stopped while writing them: restart from an earlier set", sim.cycle));
   }
   // A new run replaces an earlier run's folder (io/results_folder.hpp); a restart continues it.
   std::string aside = resuming || !lead ? "" : set_aside_previous_results(args.out_dir, args.scenario);
@@ -91,14 +129,19 @@ int run_dim(const Params& root, const RunArgs& args) {
   auto listing_file = lead ? std::make_unique<Listing>(args.out_dir + "/listing.txt", resuming) : std::make_unique<Listing>();
   Listing& listing = *listing_file;
   listing.line(fmt::format("bastion {} run {}", BASTION_VERSION, args.scenario));
+  // The model's particles: before the split every rank holds them all; a distributed restart
+  // holds its own share (and a halo).
+  uint64_t particles = sim.sph ? sim.sph->p.n_real : 0;
+  if (dist && resuming) particles = comm.sum(static_cast<uint64_t>(sim.sph->own_end() - sim.sph->own_begin()));
   if (dist) {
-    listing.line(fmt::format("distributed over {} ranks (MPI): rank 0 writes the output; no checkpoints", comm.size()));
+    listing.line(fmt::format("distributed over {} ranks (MPI): rank 0 writes the output; a checkpoint is a file per rank, "
+                             "and a restart takes {} ranks", comm.size(), comm.size()));
     // Below about 10^4 particles a rank the halo outweighs a rank's own work (docs/scaling.md).
-    const double per_rank = static_cast<double>(sim.sph->p.n_real) / comm.size();
+    const double per_rank = static_cast<double>(particles) / comm.size();
     if (per_rank < 1e4)
       listing.line(fmt::format("warning: {} particles over {} ranks, {:.0f} a rank: below about 10^4 a rank the halo "
                                "costs more than the rank's own particles; fewer ranks will run faster",
-                               sim.sph->p.n_real, comm.size(), per_rank));
+                               particles, comm.size(), per_rank));
   }
   if (resuming)
     listing.line(fmt::format("restart from {} at t = {:.6e} s, cycle {}", args.restart, sim.time, sim.cycle));
@@ -106,7 +149,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   size_t fe_elements = 0;
   for (const auto& p : model.fe_parts) fe_elements += p.elements;
   listing.line(fmt::format("dimension {}{}, {} particles, {} FE elements, {} thread(s)", D,
-                           sim.axisymmetric ? " (axisymmetric)" : "", sim.sph ? sim.sph->p.n_real : 0, fe_elements,
+                           sim.axisymmetric ? " (axisymmetric)" : "", particles, fe_elements,
                            omp_get_max_threads()));
   for (const auto& l : model.start_notes) listing.line(l);  // [run] start_from: what was carried
   for (const auto& b : model.bodies)  // [[charges]]: realised vs requested mass (lattice error)
@@ -130,19 +173,21 @@ int run_dim(const Params& root, const RunArgs& args) {
     if (dist) all.emplace(*sim.sph);
     if (lead) write(*out_file);
   };
-  if (resuming) {
-    out_file->visit_state(*reader);
-    if (!reader->at_end())
-      throw InputError(SourceLoc{args.restart}, "", "checkpoint refused: records left over (another model?)");
-  }
+  if (resuming)
+    attempt([&] {  // the output folder's counters: in rank 0's file
+      if (lead) out_file->visit_state(*reader);
+      if (!reader->at_end())
+        throw InputError(SourceLoc{mine}, "", "checkpoint refused: records left over (another model?)");
+    });
   if (lead) out_file->set_estimates(scenario_estimates<D>(root, model));
   const std::string ckpt_path = args.out_dir + "/checkpoint.bcp";
-  // The checkpoint: model state, loop schedule, then the output folder's counters.
+  // The checkpoint: model state, loop schedule, then the output folder's counters (rank 0's
+  // file; distributed, every rank writes its own, io/checkpoint.hpp rank_checkpoint_path).
   auto save = [&](const std::string& path) {
     CheckpointWriter w;
     visit_model_state(w, model, loop);
-    out_file->visit_state(w);  // checkpoints: one rank (distribute() turns them off)
-    write_checkpoint(path, D, hash, w.payload());
+    if (lead) out_file->visit_state(w);
+    write_checkpoint(rank_checkpoint_path(path, comm.rank()), D, hash, w.payload());
   };
   install_stop_signals();
   // A stop (energy limit, time-step floor, NaN or negative volume: solver/simulation.hpp)
@@ -170,6 +215,7 @@ int run_dim(const Params& root, const RunArgs& args) {
     double err = sim.energy_error();  // the latest history row's, shown on the progress line
     const double eps_t = 1e-12 * sim.run.end_time;
     bool hist_now = true, fields_now = true;  // this state's rows / fields are written
+    bool saved_at_limit = false;              // the cycle limit's checkpoint is written
     while (sim.time < sim.run.end_time - eps_t) {
       // SIGINT / SIGTERM: last output, checkpoint, stop (every rank at the same cycle: a signal
       // reaches the ranks at different times).
@@ -184,13 +230,18 @@ int run_dim(const Params& root, const RunArgs& args) {
                                             sim.cycle);
         summary(false, msg, wall());
         if (sim.run.checkpoint)
-          listing.line(fmt::format("checkpoint {} (continue: bastion run {} --restart {})", ckpt_path, args.scenario,
-                                   ckpt_path));
+          listing.line(fmt::format("checkpoint {} (continue: {}bastion run {} --restart {})", ckpt_path,
+                                   dist ? fmt::format("mpirun -np {} ", comm.size()) : "", args.scenario, ckpt_path));
         listing.line("ERROR TERMINATION: " + msg);
         return exit_code::signal_base + sig;
       }
       if (sim.run.max_cycles > 0 && sim.cycle >= sim.run.max_cycles) {
         listing.line(fmt::format("stopped at the cycle limit max_cycles = {}", sim.run.max_cycles));
+        // The checkpoint first, as at a signal: a restart with a later limit (max_cycles is not
+        // part of the scenario's identity) cuts the end-state row written below and ends as the
+        // run straight through.
+        if (sim.run.checkpoint) save(ckpt_path);
+        saved_at_limit = true;
         break;
       }
       sim.step();
@@ -237,7 +288,7 @@ int run_dim(const Params& root, const RunArgs& args) {
       }
     }
     if (!hist_now) history();  // the end state's row, once
-    if (sim.run.checkpoint) save(ckpt_path);
+    if (sim.run.checkpoint && !saved_at_limit) save(ckpt_path);
     if (sim.dt_floor_erosions > 0)
       listing.line(fmt::format("{} points eroded by the time-step floor (each listed in listing.txt)", sim.dt_floor_erosions));
     const double w = wall();

@@ -1,5 +1,7 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <cstring>
@@ -35,6 +37,15 @@ T get(std::string_view in, size_t at) {
 }
 }  // namespace
 
+std::string rank_checkpoint_path(const std::string& path, int rank) {
+  if (rank == 0) return path;
+  const std::string tag = ".rank" + std::to_string(rank);
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + tag;
+  return path.substr(0, dot) + tag + path.substr(dot);
+}
+
 uint64_t fnv1a64(std::string_view bytes, uint64_t h) {
   for (unsigned char c : bytes) {
     h ^= c;
@@ -46,8 +57,8 @@ uint64_t fnv1a64(std::string_view bytes, uint64_t h) {
 namespace {
 
 // A canonical text of a table: "key=<kind>value;" in key order, numbers in hexadecimal floating
-// point (exact), sub-tables in braces. `skip`: a key of this table left out.
-void canonical(const Params& t, std::string& out, const std::string& skip = "");
+// point (exact), sub-tables in braces. `skip`: keys of this table left out.
+void canonical(const Params& t, std::string& out, const std::vector<std::string>& skip = {});
 
 void canonical_value(const Params::Value& value, std::string& out) {
   std::visit(
@@ -81,15 +92,15 @@ void canonical_value(const Params::Value& value, std::string& out) {
       value);
 }
 
-void canonical(const Params& t, std::string& out, const std::string& skip) {
+void canonical(const Params& t, std::string& out, const std::vector<std::string>& skip) {
   for (const std::string& key : t.keys()) {
-    if (key == skip) continue;
+    if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
     out += key + "=";
     const Params::Value& v = *t.peek(key);
     const auto* sub = std::get_if<std::shared_ptr<Params>>(&v);
-    if (t.path().empty() && key == "run" && sub) {  // [run] without end_time
+    if (t.path().empty() && key == "run" && sub) {  // [run] without its termination controls
       out += "t{";
-      canonical(**sub, out, "end_time");
+      canonical(**sub, out, {"end_time", "max_cycles"});
       out += "}";
     } else {
       canonical_value(v, out);
@@ -153,10 +164,11 @@ CheckpointFile parse_checkpoint(std::string s, const std::string& path, int dime
     refuse(path, "not a Bastion checkpoint (no BASTION-CKPT header)");
   if (s.size() < kHeader) refuse(path, fmt::format("truncated: {} bytes, the header alone is {}", s.size(), kHeader));
   const auto version = get<uint32_t>(s, 16);
-  // Version 2 has the same records; only its scenario hash was of the file's bytes, so it serves
-  // start_from (no hash) but not a restart, which checks the hash.
-  if (version != kCheckpointVersion && version != 2)
-    refuse(path, fmt::format("format version {}, this bastion reads versions 2 and {}", version, kCheckpointVersion));
+  // Versions 2 and 3 lack the SPH split among ranks (a restart reads every record in order, so
+  // it refuses them), and version 2's scenario hash was of the file's bytes; start_from takes
+  // records by name and serves all three.
+  if (version < 2 || version > kCheckpointVersion)
+    refuse(path, fmt::format("format version {}, this bastion reads versions 2 to {}", version, kCheckpointVersion));
   CheckpointFile f;
   f.path = path;
   f.dimension = static_cast<int>(get<uint32_t>(s, 20));
@@ -174,6 +186,10 @@ CheckpointFile parse_checkpoint(std::string s, const std::string& path, int dime
     refuse(path, fmt::format("format version 2, whose scenario identity was the file's bytes: a restart cannot check it "
                              "against {}; use [run] start_from = \"{}\" in a scenario to go on from it",
                              scenario, path));
+  if (expected_hash != 0 && version == 3)
+    refuse(path, fmt::format("format version 3, written by an earlier bastion: a restart reads version {} only; use "
+                             "[run] start_from = \"{}\" in a scenario to go on from it",
+                             kCheckpointVersion, path));
   if (expected_hash != 0 && f.scenario_hash != expected_hash)
     refuse(path, fmt::format("written by a different scenario than {} (scenario hash {:016x}, the file's {:016x}); "
                              "to start a changed scenario from it use [run] start_from",

@@ -28,15 +28,20 @@
 
 namespace bastion {
 
-inline constexpr uint32_t kCheckpointVersion = 3;  // 2: tie bindings and gauge measures without padding; 3: scenario_hash of the values
+inline constexpr uint32_t kCheckpointVersion = 4;  // 2: tie bindings and gauge measures without padding; 3: scenario_hash of the values; 4: the SPH split among MPI ranks
 
 /// FNV-1a 64-bit hash (checksums, scenario identity).
 uint64_t fnv1a64(std::string_view bytes, uint64_t h = 0xcbf29ce484222325ULL);
 /// The scenario identity a checkpoint carries: a hash of the scenario's values as read (every
 /// key and value of every table, the --set overrides applied), not of the file's bytes, so an
-/// edited comment or layout still restarts. run.end_time is left out: a restart may run on to a
-/// later end (as LS-DYNA's and AUTODYN's restarts may change the termination time).
+/// edited comment or layout still restarts. run.end_time and run.max_cycles are left out: a
+/// restart may run on to a later end (as LS-DYNA's and AUTODYN's restarts may change the
+/// termination time and cycle).
 uint64_t scenario_hash(const Params& root);
+
+/// A distributed run's checkpoint is one file per rank: rank 0's at `path` (it also holds the
+/// output folder's counters), rank r's beside it, "checkpoint.bcp" -> "checkpoint.rank2.bcp".
+std::string rank_checkpoint_path(const std::string& path, int rank);
 
 /// Collects records in memory (StateVisitor that saves).
 class CheckpointWriter final : public StateVisitor {

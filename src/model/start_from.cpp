@@ -116,6 +116,11 @@ std::vector<std::string> carry_state(Model<D>& model, const CheckpointFile& f, c
   // SPH bodies by name.
   if (secs.has("sph") && sim.sph) {
     auto rd = secs.reader("sph");
+    uint32_t ranks = 1;  // a distributed run's file holds one rank's particles (format 4 on)
+    if (secs.find("sph", "ranks")) rd->value("ranks", ranks);
+    if (ranks != 1)
+      fail(fmt::format("it is one of the {} files of a distributed run (a rank's share of the particles); start from "
+                       "a checkpoint of a run on one rank", ranks));
     std::string bnames, mnames;
     rd->text("body_names", bnames);
     rd->text("material_names", mnames);

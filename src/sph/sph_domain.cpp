@@ -19,6 +19,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "solver/state_visitor.hpp"
 #include "sph/sph_system.hpp"
 
 namespace bastion {
@@ -371,6 +372,56 @@ void SphSystem<D>::gather(Particles<D>& all, int root) const {
 }
 
 template <int D>
+void SphSystem<D>::visit_domain_state(StateVisitor& v) {
+  // A checkpoint holds the store as this rank has it (its halo, its ghosts, its lists' local
+  // indices), so a restart must run on as many ranks, each reading its own file.
+  const uint32_t ranks_now = distributed() ? static_cast<uint32_t>(comm_->size()) : 1u;
+  const uint32_t rank_now = distributed() ? static_cast<uint32_t>(comm_->rank()) : 0u;
+  uint32_t ranks = ranks_now, rank = rank_now;
+  v.value("ranks", ranks);
+  v.value("rank", rank);
+  if (v.loading() && ranks != ranks_now)
+    throw std::runtime_error(fmt::format("written by a run on {} MPI rank(s), and this run has {}: a restart takes the "
+                                         "rank count of the run that wrote it ({})",
+                                         ranks, ranks_now, ranks > 1 ? fmt::format("mpirun -np {}", ranks) : "no mpirun"));
+  if (v.loading() && rank != rank_now)
+    throw std::runtime_error(fmt::format("rank {}'s file, read by rank {}", rank, rank_now));
+  uint64_t own0 = own0_, own1 = own1_;
+  uint8_t spread = spread_, halo_ready = halo_ready_;
+  v.value("own_begin", own0);
+  v.value("own_end", own1);
+  v.value("spread", spread);
+  v.value("halo_ready", halo_ready);
+  v.arrays("halo_send", halo_send_);
+  v.array("halo_start", halo_start_);
+  v.array("halo_count", halo_count_);
+  v.array("cost", cost_);
+  if (!v.loading()) return;
+  own0_ = own0;
+  own1_ = own1;
+  spread_ = spread != 0;
+  halo_ready_ = halo_ready != 0;
+  // The layout the halo refresh and every owned loop index by (a corrupt file must not send
+  // the exchange past the store).
+  const size_t n = p.n_real;
+  if (own0_ > own1_ || own1_ > n) throw std::runtime_error("SPH owned range outside the particle store");
+  if (ranks == 1 && (own0_ != 0 || own1_ != n || halo_ready_))
+    throw std::runtime_error("SPH store of one rank with a halo");
+  if (ranks > 1 && halo_ready_) {
+    if (halo_send_.size() != ranks || halo_start_.size() != ranks || halo_count_.size() != ranks)
+      throw std::runtime_error("SPH halo lists of another rank count");
+    for (size_t q = 0; q < ranks; ++q) {
+      if (halo_start_[q] > n || halo_count_[q] > n - halo_start_[q])
+        throw std::runtime_error("SPH halo block outside the particle store");
+      for (uint32_t i : halo_send_[q])
+        if (i < own0_ || i >= own1_) throw std::runtime_error("SPH halo send list names a particle not owned");
+    }
+    if (halo_start_[rank] != own0_ || halo_count_[rank] != own1_ - own0_)
+      throw std::runtime_error("SPH owned range and halo layout disagree");
+  }
+}
+
+template <int D>
 typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const {
   DomainStats st;
   st.owned = own1_ - own0_;
@@ -409,6 +460,7 @@ SphSystem<D>::AllParticles::~AllParticles() {
   template void SphSystem<D>::sort_particles(double);           \
   template void SphSystem<D>::build_halo();                     \
   template void SphSystem<D>::exchange_halo();                  \
+  template void SphSystem<D>::visit_domain_state(StateVisitor&); \
   template void SphSystem<D>::gather(Particles<D>&, int) const;  \
   template class SphSystem<D>::AllParticles;                      \
   template typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const;

@@ -1,7 +1,8 @@
 // SphSystem checkpoint state (solver/state_visitor.hpp): every particle array, ghosts included
 // (the ghost set is rebuilt only with the neighbour lists, so it is state), the neighbour lists
 // with their build counter and the Morton re-sort counter, so that a restart rebuilds, re-sorts
-// and sums in exactly the order of a run straight through.
+// and sums in exactly the order of a run straight through; distributed, the rank's split too
+// (sph_domain.cpp, visit_domain_state).
 #include <stdexcept>
 
 #include "sph/particles_state.hpp"
@@ -60,6 +61,7 @@ void SphSystem<D>::visit_state(StateVisitor& v) {
                                              "not finite and positive", i, p.id[i], p.h[i], p.m[i]));
     }
   }
+  visit_domain_state(v);  // last: its checks index the store checked above
 }
 
 template void SphSystem<1>::visit_state(StateVisitor&);

@@ -163,6 +163,10 @@ class SphSystem final : public Body<D> {
   void build_halo();
   /// The halo's copies refreshed from their owners (every array). Collective.
   void exchange_halo();
+  /// The split's state in a checkpoint: the rank count and this rank, the owned range, the halo's
+  /// layout and send lists, the work per particle. A checkpoint is one rank's file, and a restart
+  /// takes the same rank count (the store's layout is the rank's).
+  void visit_domain_state(StateVisitor& v);
 
   size_t rebuilds_since_sort_ = 0;
   std::vector<uint8_t> carried_;  // set_carried()

@@ -2,9 +2,12 @@
 # `mpirun -np N bastion run` (issue 15): the files of a distributed run are the same bytes as
 # one rank's (glstat, damage history, every .vtp frame, result.pvd; summary.json but for the
 # wall time, the speed and the rank count), for the quarter models of tests/data/mpi (2D, 3D,
-# a TNT charge with programmed burn) at 2 and 3 ranks. What is not distributed yet is refused
-# before anything is written; a stop (the energy limit) and SIGTERM end every rank at one
-# cycle, with the last output written and the reason in the summary.
+# a TNT charge with programmed burn) at 2 and 3 ranks. A checkpoint is a file per rank: a run
+# stopped at a cycle limit and restarted at 2 ranks ends with the same bytes as the run straight
+# through, checkpoints included; a restart on another rank count, or from files of two cycles,
+# is refused and leaves the folder as it was. What is not distributed yet is refused before
+# anything is written; a stop (the energy limit) and SIGTERM end every rank at one cycle, with
+# the last output written and the reason in the summary.
 set -u
 bin=$(realpath "$1"); src=$(realpath "$2"); mpirun=$3
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -15,7 +18,7 @@ mpi_opts=(--oversubscribe --allow-run-as-root --mca btl_vader_single_copy_mechan
 ranks() { local n=$1; shift; "$mpirun" -np "$n" "${mpi_opts[@]}" "$@"; }
 same_run() {  # same_run REF OTHER: every output file but listing and checkpoint, byte for byte
   local ok=1
-  for f in $(cd "$1" && ls | grep -v '^listing.txt$\|^checkpoint.bcp$\|^summary.json$'); do
+  for f in $(cd "$1" && ls | grep -v '^listing.txt$\|^checkpoint.*bcp$\|^summary.json$'); do
     cmp -s "$1/$f" "$2/$f" || { bad "$2/$f differs from $1/$f"; ok=0; }
   done
   diff <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"ranks"' "$1/summary.json") \
@@ -38,6 +41,48 @@ done
 grep -q "warning: 900 particles over 3 ranks, 300 a rank" "$tmp/quarter-blast-2d-3/listing.txt" &&
   echo "ok   $(grep -m1 'particles over 3 ranks' "$tmp/quarter-blast-2d-3/listing.txt" | cut -c1-100)" ||
   bad "no warning for 900 particles over 3 ranks"
+# Restart at 2 ranks: stopped at cycle 50 (max_cycles, like end_time, is not part of the
+# scenario's identity), then resumed to the end: every file the same bytes as the run straight
+# through, both ranks' checkpoints included.
+q2="$src/tests/data/mpi/quarter-blast-2d.toml"
+ranks 2 "$bin" run "$q2" --out "$tmp/part" --quiet --set run.max_cycles=50 > /dev/null 2>&1 || bad "the run to cycle 50"
+cp -r "$tmp/part" "$tmp/part-kept"
+ranks 2 "$bin" run "$q2" --out "$tmp/part" --quiet --restart "$tmp/part-kept/checkpoint.bcp" > "$tmp/r.log" 2>&1 ||
+  { bad "restart at 2 ranks"; cat "$tmp/r.log"; }
+ok=1
+for f in $(cd "$tmp/quarter-blast-2d-2" && ls | grep -v '^listing.txt$\|^summary.json$'); do
+  cmp -s "$tmp/quarter-blast-2d-2/$f" "$tmp/part/$f" || { bad "restart at 2 ranks: $f differs from the run straight through"; ok=0; }
+done
+[ -e "$tmp/part/checkpoint.rank1.bcp" ] || { bad "no checkpoint of rank 1"; ok=0; }
+[ $ok = 1 ] && echo "ok   restart at 2 ranks from cycle 50: $(ls "$tmp/part" | wc -l) files the same bytes as the run straight through"
+# Refused, exit 2, the folder as it was: another rank count (3, and 1), a one-rank checkpoint,
+# and a set of files of two cycles (rank 1's from a run stopped at cycle 60).
+ranks 2 "$bin" run "$q2" --out "$tmp/part60" --quiet --set run.max_cycles=60 > /dev/null 2>&1 || bad "the run to cycle 60"
+mkdir "$tmp/mixed-set"
+cp "$tmp/part-kept/checkpoint.bcp" "$tmp/mixed-set/"; cp "$tmp/part60/checkpoint.rank1.bcp" "$tmp/mixed-set/"
+OMP_NUM_THREADS=1 "$bin" run "$q2" --out "$tmp/one" --quiet > /dev/null 2>&1 || bad "one-rank run"
+snap() { (cd "$1" && find . -type f | sort | xargs sha256sum); }
+before=$(snap "$tmp/part-kept")
+refused() {  # refused LABEL EXPECTED-TEXT NRANKS CHECKPOINT
+  local n=$3
+  if [ "$n" = 1 ]; then OMP_NUM_THREADS=1 "$bin" run "$q2" --out "$tmp/part-kept" --quiet --restart "$4" > "$tmp/r.log" 2>&1
+  else ranks "$n" "$bin" run "$q2" --out "$tmp/part-kept" --quiet --restart "$4" > "$tmp/r.log" 2>&1; fi
+  local rc=$?
+  if [ $rc -eq 2 ] && grep -q "$2" "$tmp/r.log" && [ "$(snap "$tmp/part-kept")" = "$before" ] &&
+      [ "$(grep -c 'checkpoint refused' "$tmp/r.log")" = 1 ]; then
+    echo "ok   $1 refused: $(grep -m1 'checkpoint refused' "$tmp/r.log" | cut -c1-150)"
+  else bad "$1: exit $rc, $(grep -m2 'error' "$tmp/r.log")"; fi
+}
+refused "2-rank checkpoint on 3 ranks" "no file for rank 2" 3 "$tmp/part-kept/checkpoint.bcp"
+refused "2-rank checkpoint on 1 rank" "written by a run on 2 MPI rank(s), and this run has 1" 1 "$tmp/part-kept/checkpoint.bcp"
+refused "1-rank checkpoint on 2 ranks" "no file for rank 1" 2 "$tmp/one/checkpoint.bcp"
+refused "files of two cycles" "the ranks' files are of different cycles" 2 "$tmp/mixed-set/checkpoint.bcp"
+# A rank's file cannot start another run: it holds only that rank's particles.
+OMP_NUM_THREADS=1 "$bin" run "$q2" --out "$tmp/from" --quiet --set "run.start_from=$tmp/part-kept/checkpoint.bcp" > "$tmp/r.log" 2>&1
+rc=$?
+if [ $rc -eq 2 ] && grep -q "one of the 2 files of a distributed run" "$tmp/r.log"; then
+  echo "ok   start_from a 2-rank checkpoint refused: exit 2"
+else bad "start_from a 2-rank checkpoint: exit $rc, $(head -2 "$tmp/r.log")"; fi
 # Not distributed yet: refused (exit 2) with the key named, nothing written.
 for ex in sod rigid-impact tied-wave; do
   ranks 2 "$bin" run "$src/examples/$ex.toml" --out "$tmp/refused-$ex" --quiet > "$tmp/r.log" 2>&1
