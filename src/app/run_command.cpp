@@ -20,6 +20,7 @@
 #include "bastion_version.hpp"
 #include "core/error.hpp"
 #include "explosive/burn.hpp"
+#include "boundary/gravity.hpp"
 #include "io/checkpoint.hpp"
 #include "io/rigid_history.hpp"
 #include "io/overrides.hpp"
@@ -34,8 +35,8 @@ namespace bastion {
 namespace {
 
 /// What a distributed run takes (issue 15, first stages: SPH particles, their symmetry planes,
-/// deposits, the crater and fragment measures, per-rank checkpoints and restart); the rest is
-/// refused before any output.
+/// deposits, gravity, SPH gauges, the crater and fragment measures, per-rank checkpoints and
+/// restart); the rest is refused before any output.
 template <int D>
 void distribute(Model<D>& model, const RunArgs& args) {
   auto& sim = *model.sim;
@@ -49,11 +50,15 @@ void distribute(Model<D>& model, const RunArgs& args) {
     refuse("parts", fmt::format("FE parts and rigid bodies ({})", sim.other_bodies[0]->name()));
   // A programmed burn is per particle, by id (each rank keeps the whole table of lighting
   // times): it runs on whatever particles a rank holds.
+  // Gravity: its work is an exact sum over the owned particles, its table of start positions
+  // every rank's (boundary/gravity.cpp).
   for (const auto& i : sim.interactions)
-    if (!dynamic_cast<const ProgrammedBurn<D>*>(i.get()))
-      refuse("boundaries", fmt::format("interactions such as contacts, ties, gravity and boundaries other than symmetry "
-                                       "planes ({})", i->name()));
-  if (!model.gauges.empty() || !model.fe_gauges.empty()) refuse("gauges", "gauges");
+    if (!dynamic_cast<const ProgrammedBurn<D>*>(i.get()) && !dynamic_cast<const Gravity<D>*>(i.get()))
+      refuse("boundaries", fmt::format("interactions such as contacts, ties and boundaries other than symmetry planes "
+                                       "and gravity ({})", i->name()));
+  // SPH gauges sample rank 0's gathered view, whose mirror ghosts are one rank's
+  // (SphSystem::gather_with_ghosts), so they read what they read on one rank.
+  if (!model.fe_gauges.empty()) refuse("gauges", "FE gauges");
   if (model.culvert) refuse("culvert", "culvert measures");
   if (sim.run.dt_floor_action == RunControls::DtFloorAction::Erode) refuse("run.min_time_step_action", "erosion at the time-step floor");
   sim.sph->set_comm(Comm::world());

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
+#include "core/exact_sum.hpp"
 #include "fem/fe_body.hpp"
 #include "fem/rigid_body.hpp"
 
@@ -16,21 +18,38 @@ namespace bastion {
 template <int D>
 void Gravity<D>::setup(Simulation<D>& sim) {
   if (!sim.sph) return;
-  const auto& p = sim.sph->p;
-  uint32_t max_id = 0;
-  for (size_t i = 0; i < p.n_real; ++i) max_id = std::max(max_id, p.id[i]);
-  x0_.assign(p.n_real ? max_id + 1 : 0, Vec<D>{});
-  for (size_t i = 0; i < p.n_real; ++i) x0_[p.id[i]] = p.x[i];
+  const auto& sph = *sim.sph;
+  const auto& p = sph.p;
+  // The start positions of every particle by id: distributed, each rank holds a share, and a
+  // particle may later move to any rank, so the table is assembled from every rank's.
+  std::vector<uint8_t> mine((sph.own_end() - sph.own_begin()) * (sizeof(uint32_t) + sizeof(Vec<D>)));
+  uint8_t* at = mine.data();
+  for (size_t i = sph.own_begin(); i < sph.own_end(); ++i) {
+    std::memcpy(at, &p.id[i], sizeof(uint32_t));
+    std::memcpy(at + sizeof(uint32_t), &p.x[i], sizeof(Vec<D>));
+    at += sizeof(uint32_t) + sizeof(Vec<D>);
+  }
+  const auto all = sph.distributed() ? sph.comm()->allgather(mine) : std::vector<std::vector<uint8_t>>{mine};
+  x0_.clear();
+  for (const auto& b : all)
+    for (size_t k = 0; k + sizeof(uint32_t) + sizeof(Vec<D>) <= b.size(); k += sizeof(uint32_t) + sizeof(Vec<D>)) {
+      uint32_t id = 0;
+      Vec<D> x;
+      std::memcpy(&id, b.data() + k, sizeof id);
+      std::memcpy(&x, b.data() + k + sizeof id, sizeof x);
+      if (id >= x0_.size()) x0_.resize(id + 1, Vec<D>{});
+      x0_[id] = x;
+    }
 }
 
 template <int D>
 void Gravity<D>::forces(Simulation<D>& sim, double time) {
   if (sim.sph) {
-    auto& p = sim.sph->p;
-    const size_t n = p.n_real;
+    auto& sph = *sim.sph;
+    const size_t i0 = sph.own_begin(), i1 = sph.own_end();
 #pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < n; ++i)
-      p.a[i] += g_;  // eroded particles too: they fly on under gravity (its work counts them)
+    for (size_t i = i0; i < i1; ++i)
+      sph.p.a[i] += g_;  // eroded particles too: they fly on under gravity (its work counts them)
   }
   // FE nodes and rigid bodies' nodes: m g into the node forces (a rigid body sums them into
   // its force and torque, so it falls with g and turns if its lumped masses are off-centre).
@@ -47,9 +66,14 @@ template <int D>
 double Gravity<D>::current_work(const Simulation<D>& sim) const {
   double w = 0.0;
   if (sim.sph) {
-    const auto& p = sim.sph->p;
-    for (size_t i = 0; i < p.n_real; ++i)
-      if (p.id[i] < x0_.size()) w += p.m[i] * dot(g_, p.x[i] - x0_[p.id[i]]);
+    // An exact sum over the owned particles: the same bits on any number of ranks.
+    const auto& sph = *sim.sph;
+    const auto& p = sph.p;
+    ExactSum ws;
+    for (size_t i = sph.own_begin(); i < sph.own_end(); ++i)
+      if (p.id[i] < x0_.size()) ws.add(p.m[i] * dot(g_, p.x[i] - x0_[p.id[i]]));
+    if (sph.distributed()) sph.comm()->sum(ws);
+    w = ws.value();
   }
   auto work = [&](const FeNodes<D>& nd) {
     double wf = 0.0;

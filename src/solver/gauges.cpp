@@ -90,7 +90,9 @@ std::vector<double> Gauge<D>::sample(const SphSystem<D>& sph, const std::vector<
     if (covered_) values(index_, out.data());
     return out;
   }
-  if (sph.neighbors().builds() != seen_builds_) refresh(sph);
+  // In a distributed run's gathered view (SphSystem::AllParticles) the store is not the one the
+  // neighbour list indexes: the candidates are found again each time.
+  if (sph.gathered_view() || sph.neighbors().builds() != seen_builds_) refresh(sph);
   double wsum = 0.0, wreal = 0.0;
   const size_t nu = 3, first_u = q.size() - nu;  // ux, uy, uz: from real particles only
   std::vector<double> vals(q.size());

@@ -371,6 +371,90 @@ void SphSystem<D>::gather(Particles<D>& all, int root) const {
   if (comm_->rank() == root) all = concatenate<D>(recv);
 }
 
+namespace {
+
+/// Where mirror ghost g comes in one rank's store, as a number that sorts like it: rebuild_ghosts
+/// runs the planes in turn, each over the real particles (in order) and then the ghosts made so
+/// far, so a ghost is placed by the plane that made it (its chain's highest bit), then by what
+/// it mirrored: a real particle before any ghost, ghosts by this same rule. The chain's bits
+/// from the highest down, 4 bits each (plane + 1, 0 for the real source), say all of it; the
+/// source's (order key, id) break the ties.
+uint64_t ghost_rank_in_pass(uint8_t chain) {
+  uint64_t key = 0;
+  int slot = 15;
+  while (chain) {
+    const int top = 31 - __builtin_clz(static_cast<unsigned>(chain));  // the highest plane in the chain
+    key |= static_cast<uint64_t>(top + 1) << (4 * slot--);
+    chain = static_cast<uint8_t>(chain & ~(1u << top));
+  }
+  return key;
+}
+
+struct GhostKey {
+  uint64_t chain, source_key;
+  uint32_t source_id;
+  bool operator<(const GhostKey& o) const {
+    if (chain != o.chain) return chain < o.chain;
+    return source_key != o.source_key ? source_key < o.source_key : source_id < o.source_id;
+  }
+};
+
+}  // namespace
+
+template <int D>
+void SphSystem<D>::gather_with_ghosts(Particles<D>& all, int root) const {
+  gather(all, root);
+  if (!distributed() || planes_.empty()) return;
+  // Each rank sends the ghosts of the particles it owns (it made every one a single rank
+  // would have: whether a particle is mirrored depends on it and the global largest h alone),
+  // with their sort keys; the root puts them in one rank's order after the real particles.
+  const int P = comm_->size();
+  std::vector<uint32_t> rows;
+  std::vector<GhostKey> keys;
+  for (size_t g = p.n_real; g < p.size(); ++g) {
+    const uint32_t s = p.ghost_source[g];
+    if (s < own0_ || s >= own1_) continue;  // a halo particle's image: its owner sends it
+    rows.push_back(static_cast<uint32_t>(g));
+    keys.push_back({ghost_rank_in_pass(p.ghost_flip[g]), p.order_key[s], p.id[s]});
+  }
+  std::vector<std::vector<uint8_t>> send(P);
+  pack_rows(p, rows.data(), rows.size(), send[root]);
+  const size_t at = send[root].size();
+  send[root].resize(at + keys.size() * sizeof(GhostKey));
+  if (!keys.empty()) std::memcpy(send[root].data() + at, keys.data(), keys.size() * sizeof(GhostKey));
+  const auto recv = comm_->alltoall(send);
+  if (comm_->rank() != root) return;
+  std::vector<std::vector<uint8_t>> blocks(P);
+  std::vector<GhostKey> all_keys;
+  for (int q = 0; q < P; ++q) {
+    const size_t n = packed_count(recv[q]);
+    const size_t bytes = sizeof(uint64_t) + n * record_bytes(p);
+    blocks[q].assign(recv[q].begin(), recv[q].begin() + static_cast<std::ptrdiff_t>(bytes));
+    const size_t k0 = all_keys.size();
+    all_keys.resize(k0 + n);
+    if (n) std::memcpy(all_keys.data() + k0, recv[q].data() + bytes, n * sizeof(GhostKey));
+  }
+  Particles<D> ghosts = concatenate<D>(blocks);
+  std::vector<uint32_t> order(all_keys.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return all_keys[a] < all_keys[b]; });
+  ghosts.permute(order);
+  // Into the view after its real particles, each ghost's source found again by id.
+  const size_t nr = all.n_real, ng = order.size();
+  uint32_t top = 0;
+  for (size_t i = 0; i < nr; ++i) top = std::max(top, all.id[i] + 1);
+  std::vector<uint32_t> index_of(top, UINT32_MAX);
+  for (size_t i = 0; i < nr; ++i) index_of[all.id[i]] = static_cast<uint32_t>(i);
+  all.resize(nr + ng);
+  std::vector<uint32_t> rows_all(ng);
+  std::iota(rows_all.begin(), rows_all.end(), 0u);
+  std::vector<uint8_t> packed;
+  pack_rows(ghosts, rows_all.data(), ng, packed);
+  size_t pos = 0;
+  unpack_rows(packed, pos, all, nr);
+  for (size_t g = nr; g < nr + ng; ++g) all.ghost_source[g] = index_of[all.id[g]];
+}
+
 template <int D>
 void SphSystem<D>::visit_domain_state(StateVisitor& v) {
   // A checkpoint holds the store as this rank has it (its halo, its ghosts, its lists' local
@@ -435,7 +519,7 @@ typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const {
 template <int D>
 SphSystem<D>::AllParticles::AllParticles(SphSystem& s, int root) : s_(s) {
   if (!s.distributed()) return;  // one rank: the store already holds every particle
-  s.gather(kept_, root);
+  s.gather_with_ghosts(kept_, root);
   if (s.comm_->rank() != root) return;
   std::swap(s.p, kept_);
   own0_ = s.own0_;
@@ -462,6 +546,7 @@ SphSystem<D>::AllParticles::~AllParticles() {
   template void SphSystem<D>::exchange_halo();                  \
   template void SphSystem<D>::visit_domain_state(StateVisitor&); \
   template void SphSystem<D>::gather(Particles<D>&, int) const;  \
+  template void SphSystem<D>::gather_with_ghosts(Particles<D>&, int) const;  \
   template class SphSystem<D>::AllParticles;                      \
   template typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const;
 BASTION_SPH_DOMAIN(1)

@@ -64,6 +64,8 @@ class SphSystem final : public Body<D> {
   /// results are the same bits for any number of ranks.
   void set_comm(const Comm& comm) { comm_ = &comm; }
   bool distributed() const { return comm_ && comm_->distributed() && !all_view_; }
+  /// An AllParticles view holds the store (its indices are not the neighbour list's).
+  bool gathered_view() const { return all_view_; }
   const Comm* comm() const { return comm_; }
   size_t own_begin() const { return own0_; }
   size_t own_end() const { return own1_; }
@@ -76,8 +78,11 @@ class SphSystem final : public Body<D> {
   /// Every rank's owned particles, in the global order, into `all` on rank `root` (untouched
   /// elsewhere): what one rank would hold (real particles, no ghosts). Collective.
   void gather(Particles<D>& all, int root = 0) const;
+  /// The same, then the mirror ghosts after them, in the order and with the values one rank
+  /// would have them (each ghost's source index into `all`). Collective.
+  void gather_with_ghosts(Particles<D>& all, int root = 0) const;
   /// While alive, rank `root`'s store holds every particle in the global order, as one rank's
-  /// would (real particles, no ghosts), and its sums are local: the writers of io/ see what a
+  /// would (real particles, then the mirror ghosts), and its sums are local: the writers of io/ see what a
   /// one-rank run shows them, so the files are the same bytes. Other ranks are unchanged.
   /// Collective (every rank makes one); not to be nested, no step taken meanwhile.
   class AllParticles {

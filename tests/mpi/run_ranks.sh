@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # `mpirun -np N bastion run` (issue 15): the files of a distributed run are the same bytes as
-# one rank's (glstat, damage history, every .vtp frame, result.pvd; summary.json but for the
-# wall time, the speed and the rank count), for the quarter models of tests/data/mpi (2D, 3D,
-# a TNT charge with programmed burn) at 2 and 3 ranks. A checkpoint is a file per rank: a run
-# stopped at a cycle limit and restarted at 2 ranks ends with the same bytes as the run straight
-# through, checkpoints included; a restart on another rank count, or from files of two cycles,
+# one rank's (glstat, damage history, gauges, every .vtp frame, result.pvd; summary.json but
+# for the wall time, the speed and the rank count), for the quarter models of tests/data/mpi
+# (2D, 3D, a TNT charge with programmed burn, gravity and gauges at the corner of the two
+# planes) at 2 and 3 ranks, and examples/sod.toml (1D, gauges) and geostatic.toml (gravity).
+# A checkpoint is a file per rank: a run stopped at a cycle limit and restarted at 2 ranks ends
+# with the same bytes as the run straight through, checkpoints included; a restart on another rank count, or from files of two cycles,
 # is refused and leaves the folder as it was. What is not distributed yet is refused before
 # anything is written; a stop (the energy limit) and SIGTERM end every rank at one cycle, with
 # the last output written and the reason in the summary.
@@ -26,12 +27,14 @@ same_run() {  # same_run REF OTHER: every output file but listing and checkpoint
     { bad "$2/summary.json differs from $1's"; ok=0; }
   [ $ok = 1 ] && echo "ok   $2: $(ls "$2" | wc -l) files, the same as one rank's"
 }
-for case in quarter-blast-2d:2,3 quarter-blast-3d:2 charge-2d:2,3; do
-  name=${case%%:*}
-  scen="$src/tests/data/mpi/$name.toml"
-  OMP_NUM_THREADS=1 "$bin" run "$scen" --out "$tmp/$name-1" --quiet > /dev/null || bad "$name on one rank"
-  for n in $(echo "${case#*:}" | tr , ' '); do
-    ranks $n "$bin" run "$scen" --out "$tmp/$name-$n" --quiet > "$tmp/$name-$n.log" 2>&1 ||
+# case:ranks[:--set value]; geostatic (gravity on a column at rest) is cut to 0.02 s.
+for case in quarter-blast-2d:2,3 quarter-blast-3d:2,3 charge-2d:2,3 sod:2 geostatic:2:run.end_time=0.02; do
+  name=${case%%:*}; rest=${case#*:}; counts=${rest%%:*}
+  sets=(); [ "$rest" != "$counts" ] && sets=(--set "${rest#*:}")
+  scen="$src/tests/data/mpi/$name.toml"; [ -e "$scen" ] || scen="$src/examples/$name.toml"
+  OMP_NUM_THREADS=1 "$bin" run "$scen" --out "$tmp/$name-1" --quiet "${sets[@]}" > /dev/null || bad "$name on one rank"
+  for n in $(echo "$counts" | tr , ' '); do
+    ranks $n "$bin" run "$scen" --out "$tmp/$name-$n" --quiet "${sets[@]}" > "$tmp/$name-$n.log" 2>&1 ||
       { bad "$name on $n ranks"; cat "$tmp/$name-$n.log"; }
     grep -q '"ranks": '$n "$tmp/$name-$n/summary.json" || bad "$name-$n: summary.json has no ranks = $n"
     same_run "$tmp/$name-1" "$tmp/$name-$n"
@@ -44,14 +47,14 @@ grep -q "warning: 900 particles over 3 ranks, 300 a rank" "$tmp/quarter-blast-2d
 # Restart at 2 ranks: stopped at cycle 50 (max_cycles, like end_time, is not part of the
 # scenario's identity), then resumed to the end: every file the same bytes as the run straight
 # through, both ranks' checkpoints included.
-q2="$src/tests/data/mpi/quarter-blast-2d.toml"
+q2="$src/tests/data/mpi/charge-2d.toml"  # burn, gravity, gauges
 ranks 2 "$bin" run "$q2" --out "$tmp/part" --quiet --set run.max_cycles=50 > /dev/null 2>&1 || bad "the run to cycle 50"
 cp -r "$tmp/part" "$tmp/part-kept"
 ranks 2 "$bin" run "$q2" --out "$tmp/part" --quiet --restart "$tmp/part-kept/checkpoint.bcp" > "$tmp/r.log" 2>&1 ||
   { bad "restart at 2 ranks"; cat "$tmp/r.log"; }
 ok=1
-for f in $(cd "$tmp/quarter-blast-2d-2" && ls | grep -v '^listing.txt$\|^summary.json$'); do
-  cmp -s "$tmp/quarter-blast-2d-2/$f" "$tmp/part/$f" || { bad "restart at 2 ranks: $f differs from the run straight through"; ok=0; }
+for f in $(cd "$tmp/charge-2d-2" && ls | grep -v '^listing.txt$\|^summary.json$'); do
+  cmp -s "$tmp/charge-2d-2/$f" "$tmp/part/$f" || { bad "restart at 2 ranks: $f differs from the run straight through"; ok=0; }
 done
 [ -e "$tmp/part/checkpoint.rank1.bcp" ] || { bad "no checkpoint of rank 1"; ok=0; }
 [ $ok = 1 ] && echo "ok   restart at 2 ranks from cycle 50: $(ls "$tmp/part" | wc -l) files the same bytes as the run straight through"
@@ -84,7 +87,7 @@ if [ $rc -eq 2 ] && grep -q "one of the 2 files of a distributed run" "$tmp/r.lo
   echo "ok   start_from a 2-rank checkpoint refused: exit 2"
 else bad "start_from a 2-rank checkpoint: exit $rc, $(head -2 "$tmp/r.log")"; fi
 # Not distributed yet: refused (exit 2) with the key named, nothing written.
-for ex in sod rigid-impact tied-wave; do
+for ex in ogive-impact rigid-impact tied-wave; do
   ranks 2 "$bin" run "$src/examples/$ex.toml" --out "$tmp/refused-$ex" --quiet > "$tmp/r.log" 2>&1
   rc=$?
   if [ $rc -ne 0 ] && grep -q "in a distributed run are not available yet" "$tmp/r.log" && [ ! -e "$tmp/refused-$ex" ]; then
