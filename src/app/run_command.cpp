@@ -21,6 +21,8 @@
 #include "core/error.hpp"
 #include "explosive/burn.hpp"
 #include "boundary/gravity.hpp"
+#include "coupling/contact_potential.hpp"
+#include "fem/rigid_body.hpp"
 #include "io/checkpoint.hpp"
 #include "io/rigid_history.hpp"
 #include "io/overrides.hpp"
@@ -35,8 +37,9 @@ namespace bastion {
 namespace {
 
 /// What a distributed run takes (issue 15, first stages: SPH particles, their symmetry planes,
-/// deposits, gravity, SPH gauges, the crater and fragment measures, per-rank checkpoints and
-/// restart); the rest is refused before any output.
+/// deposits, gravity, rigid bodies and their contacts, SPH gauges, the crater, fragment and
+/// penetration measures, per-rank checkpoints and restart); the rest is refused before any
+/// output.
 template <int D>
 void distribute(Model<D>& model, const RunArgs& args) {
   auto& sim = *model.sim;
@@ -46,16 +49,19 @@ void distribute(Model<D>& model, const RunArgs& args) {
   };
   if (!model.start_notes.empty()) refuse("run.start_from", "starts from another run's state");
   if (!sim.sph) refuse("bodies", "models without SPH particles");
-  if (!sim.other_bodies.empty())
-    refuse("parts", fmt::format("FE parts and rigid bodies ({})", sim.other_bodies[0]->name()));
+  // Rigid bodies: every rank steps its own copy, and the contact gives each copy the same node
+  // forces in the same order (coupling/contact_potential.cpp).
+  for (const auto& b : sim.other_bodies)
+    if (!dynamic_cast<const RigidBody<D>*>(b.get())) refuse("parts", fmt::format("FE parts ({})", b->name()));
   // A programmed burn is per particle, by id (each rank keeps the whole table of lighting
-  // times): it runs on whatever particles a rank holds.
-  // Gravity: its work is an exact sum over the owned particles, its table of start positions
-  // every rank's (boundary/gravity.cpp).
+  // times): it runs on whatever particles a rank holds. Gravity: its work is an exact sum over
+  // the owned particles, its table of start positions every rank's (boundary/gravity.cpp).
+  // Contacts: with rigid bodies only, as FE parts are refused above.
   for (const auto& i : sim.interactions)
-    if (!dynamic_cast<const ProgrammedBurn<D>*>(i.get()) && !dynamic_cast<const Gravity<D>*>(i.get()))
-      refuse("boundaries", fmt::format("interactions such as contacts, ties and boundaries other than symmetry planes "
-                                       "and gravity ({})", i->name()));
+    if (!dynamic_cast<const ProgrammedBurn<D>*>(i.get()) && !dynamic_cast<const Gravity<D>*>(i.get()) &&
+        !dynamic_cast<const ContactPotential<D>*>(i.get()))
+      refuse("boundaries", fmt::format("interactions such as ties and boundaries other than symmetry planes, gravity "
+                                       "and contacts ({})", i->name()));
   // SPH gauges sample rank 0's gathered view, whose mirror ghosts are one rank's
   // (SphSystem::gather_with_ghosts), so they read what they read on one rank.
   if (!model.fe_gauges.empty()) refuse("gauges", "FE gauges");

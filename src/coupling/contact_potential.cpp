@@ -4,17 +4,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include <omp.h>
 
 #include "coupling/contact_pair.hpp"
 #include "coupling/contact_ring.hpp"
 #include "core/cell_index.hpp"
+#include "core/exact_sum.hpp"
+#include "parallel/comm.hpp"
 #include "solver/simulation.hpp"
 
 namespace bastion {
+
+namespace {
+
+/// Every rank's items, concatenated in rank order, on every rank (trivially copyable items).
+template <class T>
+void merge_ranks(const Comm& comm, std::vector<T>& items) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  std::vector<uint8_t> mine(items.size() * sizeof(T));
+  if (!items.empty()) std::memcpy(mine.data(), items.data(), mine.size());
+  const auto all = comm.allgather(mine);
+  items.clear();
+  for (const auto& b : all) {
+    const size_t at = items.size(), n = b.size() / sizeof(T);
+    items.resize(at + n);
+    if (n) std::memcpy(static_cast<void*>(items.data() + at), b.data(), n * sizeof(T));
+  }
+}
+
+}  // namespace
 
 template <int D>
 ContactPotential<D>::ContactPotential(Options opt, FeNodes<D>& nodes, std::vector<int> node_ids, bool node_dt)
@@ -34,23 +57,34 @@ void ContactPotential<D>::setup(Simulation<D>& sim) {
     if (it == names.end())
       throw InputError(opt_.where, "sph_body", fmt::format("found \"{}\", expected an SPH body defined under [[bodies]]", opt_.sph_body));
     body_ = static_cast<uint16_t>(it - names.begin());
-    const auto& p = sim.sph->p;
-    h_factor_ = sim.sph->options().h_factor;
-    double srho = 0.0, src2 = 0.0, svol = 0.0;
-    size_t n = 0;
-    for (size_t i = 0; i < p.n_real; ++i) {
+    const auto& sph = *sim.sph;
+    const auto& p = sph.p;
+    h_factor_ = sph.options().h_factor;
+    // The body's means as exact sums over the owned particles: the same on any number of ranks.
+    ExactSum srho, src2, svol;
+    uint64_t n = 0;
+    for (size_t i = sph.own_begin(); i < sph.own_end(); ++i) {
       if (p.body[i] != body_) continue;
-      srho += p.pt.rho[i];
-      src2 += p.pt.rho[i] * p.pt.c[i] * p.pt.c[i];
+      srho.add(p.pt.rho[i]);
+      src2.add(p.pt.rho[i] * p.pt.c[i] * p.pt.c[i]);
       // Axisymmetric: the planar area m / (rho 2 pi r) (dp^2), not the ring volume.
-      svol += p.m[i] / p.pt.rho[i] / (axisym_ ? 2.0 * std::numbers::pi * std::abs(p.x[i][0]) : 1.0);
+      svol.add(p.m[i] / p.pt.rho[i] / (axisym_ ? 2.0 * std::numbers::pi * std::abs(p.x[i][0]) : 1.0));
       h0max_ = std::max(h0max_, p.h0[i]);
       ++n;
     }
+    if (sph.distributed()) {
+      const Comm& comm = *sph.comm();
+      comm.sum(srho);
+      comm.sum(src2);
+      comm.sum(svol);
+      n = comm.sum(n);
+      h0max_ = comm.max(h0max_);
+    }
     if (n == 0) throw InputError(opt_.where, "sph_body", fmt::format("SPH body \"{}\" has no particles", opt_.sph_body));
-    rho0_ = srho / n;
-    V0_ = svol / n;
-    K_ = opt_.stiffness > 0.0 ? opt_.stiffness : opt_.stiffness_factor * (src2 / n) / (opt_.exponent * V0_);
+    rho0_ = srho.value() / static_cast<double>(n);
+    V0_ = svol.value() / static_cast<double>(n);
+    K_ = opt_.stiffness > 0.0 ? opt_.stiffness
+                              : opt_.stiffness_factor * (src2.value() / static_cast<double>(n)) / (opt_.exponent * V0_);
     if (!(K_ > 0.0)) throw InputError(opt_.where, "stiffness", "the default contact stiffness is 0 (SPH body with zero sound speed): give stiffness = K");
     cell_ = Kernel<D>::kSupport * h0max_;
     // Node smoothing lengths for smoothing = "average": h_factor times the nearest-node
@@ -104,9 +138,11 @@ void ContactPotential<D>::setup(Simulation<D>& sim) {
 template <int D>
 void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
   if constexpr (D > 1) {
-    auto& p = sim.sph->p;
+    auto& sph = *sim.sph;
+    auto& p = sph.p;
     auto& X = nodes_->x;
-    const auto& kern = sim.sph->kernel();
+    const auto& kern = sph.kernel();
+    const size_t own0 = sph.own_begin(), own1 = sph.own_end();
     potential_ = 0.0;
     pairs_ = 0;
     kp_.assign(p.n_real, 0.0);
@@ -148,12 +184,17 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
     // A particle that erodes leaves the contact with the potential of its pairs: book that as
     // eroded energy (as the particle's kinetic and internal energy are), once per particle, so
     // the energy balance closes (at 10 mm in the axisymmetric Forrestal run this was -9e-3).
-    for (size_t i = 0; i < p.n_real; ++i) {
+    // Distributed, each rank books its own particles, in order, and the ranks' bookings are
+    // then added in rank order: the global order, so the sum has a single rank's bits.
+    std::vector<double> booked_terms;
+    std::vector<uint32_t> booked_ids;
+    for (size_t i = own0; i < own1; ++i) {
       if (p.body[i] != body_ || !(p.pt.status[i] & kEroded)) continue;
       const uint32_t id = p.id[i];
       if (id >= booked_.size()) booked_.resize(id + 1, 0);
       if (booked_[id]) continue;
       booked_[id] = 1;
+      booked_ids.push_back(id);
       const double hp = p.h0[i], pref = (p.m[i] / rho0_) * V0_ * K_;
       for (size_t s = 0; s < ids_.size(); ++s) {  // rare (once per eroded particle): no grid
         const int j = ids_[s];
@@ -163,19 +204,28 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
         const double W0 = kern.value(h / h_factor_, h);
         if constexpr (D == 2) {
           if (axisym_) {
-            eroded_potential_ += pref * contact::ring_pair(kern, p.x[i], X[j], wn_[s], h, W0, nexp).e;
+            booked_terms.push_back(pref * contact::ring_pair(kern, p.x[i], X[j], wn_[s], h, W0, nexp).e);
             continue;
           }
         }
-        eroded_potential_ += pref * std::pow(kern.value(r, h) / W0, nexp);
+        booked_terms.push_back(pref * std::pow(kern.value(r, h) / W0, nexp));
       }
     }
+    if (sph.distributed()) {
+      merge_ranks(*sph.comm(), booked_terms);
+      merge_ranks(*sph.comm(), booked_ids);
+      for (uint32_t id : booked_ids) {  // a particle may later move to another rank
+        if (id >= booked_.size()) booked_.resize(id + 1, 0);
+        booked_[id] = 1;
+      }
+    }
+    for (double e : booked_terms) eroded_potential_ += e;
     // Particles in parallel (each gathers its own force and stiffness); the node reactions, the
     // node stiffnesses and the potential are then summed serially in ascending particle order,
     // the order of a serial loop, so the result is the same bit for bit for any thread count.
     const int nthreads = omp_get_max_threads();
     if (static_cast<int>(thread_pairs_.size()) < nthreads) thread_pairs_.resize(nthreads);
-    const long nreal = static_cast<long>(p.n_real);
+    const long first = static_cast<long>(own0), last = static_cast<long>(own1);
     int used_threads = 1;
 #pragma omp parallel
     {
@@ -185,7 +235,7 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
       auto& recs = thread_pairs_[tid];
       recs.clear();
 #pragma omp for schedule(static)
-      for (long ii = 0; ii < nreal; ++ii) {
+      for (long ii = first; ii < last; ++ii) {
         const size_t i = static_cast<size_t>(ii);
         // Eroded particles are out of the calculation: they fly on with their momentum (and body
         // forces) and meet nothing, neither particles nor surfaces.
@@ -252,9 +302,17 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
       }
     }
     // schedule(static) gives thread t the t-th contiguous block of particles: thread order is
-    // particle order.
-    for (int t = 0; t < used_threads; ++t) {
-      for (const PairRecord& rec : thread_pairs_[t]) {
+    // particle order. Distributed, every rank takes every rank's pairs in rank order (ranks own
+    // consecutive stretches of the global order), so each applies the serial sequence of node
+    // reactions to its copy of the Lagrange body: the same bits on every rank and on one.
+    std::vector<PairRecord> merged;
+    if (sph.distributed()) {
+      for (int t = 0; t < used_threads; ++t) merged.insert(merged.end(), thread_pairs_[t].begin(), thread_pairs_[t].end());
+      merge_ranks(*sph.comm(), merged);
+    }
+    const int lists = sph.distributed() ? 1 : used_threads;
+    for (int t = 0; t < lists; ++t) {
+      for (const PairRecord& rec : sph.distributed() ? merged : thread_pairs_[t]) {
         const int j = ids_[rec.s];
         potential_ += rec.pot;
         if (axisym_) {
@@ -274,11 +332,28 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
 template <int D>
 void ContactPotential<D>::stable_dt(const Simulation<D>& sim, StepLimit& limit) const {
   if (!sim.sph || pairs_ == 0) return;
-  const auto& p = sim.sph->p;
+  const auto& sph = *sim.sph;
+  const auto& p = sph.p;
   constexpr double cfl = 0.3;
-  for (size_t i = 0; i < std::min(p.n_real, kp_.size()); ++i) {
+  double best = std::numeric_limits<double>::infinity();
+  size_t who = p.n_real;
+  for (size_t i = sph.own_begin(); i < std::min(sph.own_end(), kp_.size()); ++i) {
     if (!(kp_[i] > 0.0)) continue;
-    limit.consider_lazy(2.0 * cfl * std::sqrt(p.m[i] / kp_[i]), [&] { return fmt::format("{}: particle {}", name(), p.id[i]); });
+    const double dt = 2.0 * cfl * std::sqrt(p.m[i] / kp_[i]);
+    if (dt < best) best = dt, who = i;
+  }
+  auto label = [&] { return fmt::format("{}: particle {}", name(), p.id[who]); };
+  if (!sph.distributed()) {
+    if (who < p.n_real) limit.consider_lazy(best, label);
+  } else {  // the first particle of the smallest step over all ranks, its label from its rank
+    const Comm& comm = *sph.comm();
+    const Comm::MinLoc g = comm.min_loc(best);
+    if (g.value < limit.dt) {
+      std::string s = comm.rank() == g.rank ? label() : "";
+      std::vector<uint8_t> b(s.begin(), s.end());
+      comm.broadcast(b, g.rank);
+      limit.consider(g.value, std::string(b.begin(), b.end()));
+    }
   }
   if (!node_dt_) return;
   for (size_t s = 0; s < kn_.size(); ++s) {

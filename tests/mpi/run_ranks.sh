@@ -3,7 +3,8 @@
 # one rank's (glstat, damage history, gauges, every .vtp frame, result.pvd; summary.json but
 # for the wall time, the speed and the rank count), for the quarter models of tests/data/mpi
 # (2D, 3D, a TNT charge with programmed burn, gravity and gauges at the corner of the two
-# planes) at 2 and 3 ranks, and examples/sod.toml (1D, gauges) and geostatic.toml (gravity).
+# planes) at 2 and 3 ranks, and examples/sod.toml (1D, gauges), geostatic.toml (gravity) and
+# the rigid bodies in contact with SPH of rigid-impact, ogive-impact and forrestal-penetration.
 # A checkpoint is a file per rank: a run stopped at a cycle limit and restarted at 2 ranks ends
 # with the same bytes as the run straight through, checkpoints included; a restart on another rank count, or from files of two cycles,
 # is refused and leaves the folder as it was. What is not distributed yet is refused before
@@ -27,8 +28,10 @@ same_run() {  # same_run REF OTHER: every output file but listing and checkpoint
     { bad "$2/summary.json differs from $1's"; ok=0; }
   [ $ok = 1 ] && echo "ok   $2: $(ls "$2" | wc -l) files, the same as one rank's"
 }
-# case:ranks[:--set value]; geostatic (gravity on a column at rest) is cut to 0.02 s.
-for case in quarter-blast-2d:2,3 quarter-blast-3d:2,3 charge-2d:2,3 sod:2 geostatic:2:run.end_time=0.02; do
+# case:ranks[:--set value]; geostatic (gravity on a column at rest) is cut to 0.02 s; the rigid
+# ogive (2D) and the Forrestal quarter (3D, symmetry planes, a gauge) to their first contact.
+for case in quarter-blast-2d:2,3 quarter-blast-3d:2,3 charge-2d:2,3 sod:2 geostatic:2:run.end_time=0.02 \
+    rigid-impact:2 ogive-impact:2,3:run.end_time=1e-4 forrestal-penetration:2:run.end_time=1.5e-4; do
   name=${case%%:*}; rest=${case#*:}; counts=${rest%%:*}
   sets=(); [ "$rest" != "$counts" ] && sets=(--set "${rest#*:}")
   scen="$src/tests/data/mpi/$name.toml"; [ -e "$scen" ] || scen="$src/examples/$name.toml"
@@ -87,7 +90,7 @@ if [ $rc -eq 2 ] && grep -q "one of the 2 files of a distributed run" "$tmp/r.lo
   echo "ok   start_from a 2-rank checkpoint refused: exit 2"
 else bad "start_from a 2-rank checkpoint: exit $rc, $(head -2 "$tmp/r.log")"; fi
 # Not distributed yet: refused (exit 2) with the key named, nothing written.
-for ex in ogive-impact rigid-impact tied-wave; do
+for ex in tied-wave charge-in-soil fe-column-wave; do
   ranks 2 "$bin" run "$src/examples/$ex.toml" --out "$tmp/refused-$ex" --quiet > "$tmp/r.log" 2>&1
   rc=$?
   if [ $rc -ne 0 ] && grep -q "in a distributed run are not available yet" "$tmp/r.log" && [ ! -e "$tmp/refused-$ex" ]; then
