@@ -393,6 +393,7 @@ uint64_t ghost_rank_in_pass(uint8_t chain) {
 struct GhostKey {
   uint64_t chain, source_key;
   uint32_t source_id;
+  uint8_t flip, noslip;  // the ghost's own ghost_flip and ghost_noslip (not in for_each_array)
   bool operator<(const GhostKey& o) const {
     if (chain != o.chain) return chain < o.chain;
     return source_key != o.source_key ? source_key < o.source_key : source_id < o.source_id;
@@ -415,7 +416,7 @@ void SphSystem<D>::gather_with_ghosts(Particles<D>& all, int root) const {
     const uint32_t s = p.ghost_source[g];
     if (s < own0_ || s >= own1_) continue;  // a halo particle's image: its owner sends it
     rows.push_back(static_cast<uint32_t>(g));
-    keys.push_back({ghost_rank_in_pass(p.ghost_flip[g]), p.order_key[s], p.id[s]});
+    keys.push_back({ghost_rank_in_pass(p.ghost_flip[g]), p.order_key[s], p.id[s], p.ghost_flip[g], p.ghost_noslip[g]});
   }
   std::vector<std::vector<uint8_t>> send(P);
   pack_rows(p, rows.data(), rows.size(), send[root]);
@@ -452,7 +453,12 @@ void SphSystem<D>::gather_with_ghosts(Particles<D>& all, int root) const {
   pack_rows(ghosts, rows_all.data(), ng, packed);
   size_t pos = 0;
   unpack_rows(packed, pos, all, nr);
-  for (size_t g = nr; g < nr + ng; ++g) all.ghost_source[g] = index_of[all.id[g]];
+  for (size_t g = nr; g < nr + ng; ++g) {
+    const GhostKey& k = all_keys[order[g - nr]];
+    all.ghost_source[g] = index_of[all.id[g]];
+    all.ghost_flip[g] = k.flip;
+    all.ghost_noslip[g] = k.noslip;
+  }
 }
 
 template <int D>
