@@ -66,6 +66,10 @@ void SphSystem<D>::initialize(double time) {
   art_stress_.assign(p.n_real, Sym3{});
   as_on_.assign(p.n_real, 0);
   prepare(time);
+  // Distributed: the first split was by count, as no particle's partners were known; now they
+  // are, split again by work. Nothing has moved, so the order, and every result, stays the
+  // same; only the shares change (the re-sort counter too stays as one rank's).
+  if (distributed()) rebuild_store(time, true);
   rates(0.0);
   update_materials(0.0, time);
   internal_forces(time);
@@ -103,20 +107,24 @@ void SphSystem<D>::prepare(double time) {
   // numerical error naming the particles (a non-finite position, h <= 0), not as a failed sort
   // or list build.
   check_state(time);
+  // Re-sort along a Morton curve from time to time (memory locality; in a distributed run the
+  // particles move to the rank that owns their new place).
+  const bool sort = rebuilds_since_sort_ == 0 || rebuilds_since_sort_ >= static_cast<size_t>(opt_.sort_interval);
+  if (sort) rebuilds_since_sort_ = 0;
+  ++rebuilds_since_sort_;
+  rebuild_store(time, sort);
+}
+
+template <int D>
+void SphSystem<D>::rebuild_store(double time, bool sort) {
   if (distributed()) {  // each owned particle's partners at the last build: the re-sort's work weights
     cost_.resize(own1_ - own0_);
     for (size_t i = own0_; i < own1_; ++i)
       cost_[i - own0_] = i + 1 < nlist_.offsets().size() ? static_cast<uint32_t>(nlist_.neighbors(i).size()) : 0;
   }
   drop_halo();
-  // Re-sort along a Morton curve from time to time (memory locality; in a distributed run the
-  // particles move to the rank that owns their new place), then halo, ghosts and lists.
-  if (rebuilds_since_sort_ == 0 || rebuilds_since_sort_ >= static_cast<size_t>(opt_.sort_interval)) {
-    sort_particles(time);
-    // art_stress_ needs no reordering: update_materials recomputes it before the forces use it.
-    rebuilds_since_sort_ = 0;
-  }
-  ++rebuilds_since_sort_;
+  // art_stress_ needs no reordering: update_materials recomputes it before the forces use it.
+  if (sort) sort_particles(time);
   if (distributed()) build_halo();
   rebuild_ghosts();
   art_stress_.resize(p.size());

@@ -161,6 +161,8 @@ class SphSystem final : public Body<D> {
   /// Morton re-sort (every sort_interval rebuilds): order keys from a grid over all particles,
   /// sort by (key, id); distributed, the particles then move to the rank owning their key.
   void sort_particles(double time);
+  /// The neighbour rebuild: drop the halo, re-sort if `sort`, then halo, ghosts and lists.
+  void rebuild_store(double time, bool sort);
   /// Keep the halo out (owned real particles only, no ghosts).
   void drop_halo();
   /// Send every owned particle within reach of another rank's particles to it (after a sort or

@@ -31,7 +31,7 @@ same_run() {  # same_run REF OTHER: every output file but listing and checkpoint
 # case:ranks[:--set value]; geostatic (gravity on a column at rest) is cut to 0.02 s; the rigid
 # ogive (2D) and the Forrestal quarter (3D, symmetry planes, a gauge) to their first contact.
 for case in quarter-blast-2d:2,3 quarter-blast-3d:2,3 charge-2d:2,3 sod:2 geostatic:2:run.end_time=0.02 \
-    rigid-impact:2 ogive-impact:2,3:run.end_time=1e-4 forrestal-penetration:2:run.end_time=1.5e-4; do
+    rigid-impact:2 ogive-impact:2,3:run.end_time=1e-4 forrestal-penetration:2:run.end_time=1.5e-4 two-particles:3; do
   name=${case%%:*}; rest=${case#*:}; counts=${rest%%:*}
   sets=(); [ "$rest" != "$counts" ] && sets=(--set "${rest#*:}")
   scen="$src/tests/data/mpi/$name.toml"; [ -e "$scen" ] || scen="$src/examples/$name.toml"
@@ -112,6 +112,32 @@ rc=$?
 if [ $rc -ne 0 ] && grep -q '"termination": "ERROR"' "$tmp/stop/summary.json" && grep -q 'ERROR TERMINATION' "$tmp/stop/listing.txt"; then
   echo "ok   energy limit on 2 ranks: exit $rc, $(grep -m1 'ERROR TERMINATION' "$tmp/stop/listing.txt" | cut -c1-100)"
 else bad "stop on 2 ranks: exit $rc; $(tail -3 "$tmp/stop.log")"; fi
+# More ranks than the work: two particles on three ranks (one rank owns none) ran above, the
+# same bytes as one rank; the listing says which rank holds what.
+grep -q "rank 0: 0 particles owned" "$tmp/two-particles-3/listing.txt" && echo "ok   two particles on 3 ranks: a rank with none" ||
+  bad "two particles on 3 ranks: no rank without particles in the listing"
+# A rank dying (SIGKILL to one rank's process mid-run): mpirun stops the others, says which rank
+# died and how, and exits non-zero; what was written is readable (every frame in result.pvd exists, glstat's rows
+# whole): every file is written to a temporary name and renamed.
+"$mpirun" -np 2 "${mpi_opts[@]}" \
+  "$bin" run "$q2" --out "$tmp/die" --quiet --set run.end_time=1.0 > "$tmp/die.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do [ -f "$tmp/die/particles_0001.vtp" ] && break; sleep 0.2; done
+victim=$(pgrep -f -- "--out $tmp/die" | grep -v "^$pid\$" | while read -r q; do
+  [ "$(ps -o comm= -p "$q")" = bastion ] && echo "$q"; done | tail -1)
+[ -n "$victim" ] && kill -KILL "$victim"
+wait $pid
+rc=$?
+if [ -n "$victim" ] && [ $rc -ne 0 ] && grep -q "signal 9\|Killed" "$tmp/die.log" && python3 - "$tmp/die" <<'PY'
+import sys, os, xml.etree.ElementTree as ET
+d = sys.argv[1]
+files = [x.get("file") for x in ET.parse(os.path.join(d, "result.pvd")).getroot().iter("DataSet")]
+assert files and all(os.path.exists(os.path.join(d, f)) for f in files), files
+rows = open(os.path.join(d, "glstat.csv")).read().splitlines()
+assert len(rows) >= 3 and all(len(r.split(",")) == len(rows[2].split(",")) for r in rows[2:]), "glstat rows"
+PY
+then echo "ok   a rank killed: mpirun exit $rc, $(grep -c . "$tmp/die/glstat.csv") glstat lines and every frame readable"
+else bad "a rank killed (pid ${victim:-none}): exit $rc; $(tail -3 "$tmp/die.log")"; fi
 # SIGTERM to mpirun reaches the ranks at different moments: they agree on the cycle to stop at,
 # rank 0 writes the last output and the summary says so.
 "$mpirun" -np 2 "${mpi_opts[@]}" \
