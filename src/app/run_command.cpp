@@ -19,11 +19,9 @@
 #include "app/stop_signals.hpp"
 #include "bastion_version.hpp"
 #include "core/error.hpp"
-#include "explosive/burn.hpp"
-#include "boundary/gravity.hpp"
-#include "coupling/contact_potential.hpp"
-#include "fem/rigid_body.hpp"
+#include "fem/fe_body.hpp"
 #include "io/checkpoint.hpp"
+#include "io/field_pieces.hpp"
 #include "io/rigid_history.hpp"
 #include "io/overrides.hpp"
 #include "io/results_folder.hpp"
@@ -36,10 +34,10 @@ namespace bastion {
 
 namespace {
 
-/// What a distributed run takes (issue 15, first stages: SPH particles, their symmetry planes,
-/// deposits, gravity, rigid bodies and their contacts, SPH gauges, the crater, fragment and
-/// penetration measures, per-rank checkpoints and restart); the rest is refused before any
-/// output.
+/// What a distributed run takes (issue 15: SPH particles, their symmetry planes, deposits,
+/// gravity, rigid bodies, FE bodies (elements split, nodes on every rank), the boundaries on
+/// nodes, contacts, SPH-FE ties, SPH and FE gauges, the crater, culvert, fragment and penetration measures,
+/// per-rank checkpoints and restart); the rest is refused before any output.
 template <int D>
 void distribute(Model<D>& model, const RunArgs& args) {
   auto& sim = *model.sim;
@@ -48,26 +46,23 @@ void distribute(Model<D>& model, const RunArgs& args) {
                      fmt::format("{} in a distributed run are not available yet: run it on one rank", what));
   };
   if (!model.start_notes.empty()) refuse("run.start_from", "starts from another run's state");
-  if (!sim.sph) refuse("bodies", "models without SPH particles");
   // Rigid bodies: every rank steps its own copy, and the contact gives each copy the same node
-  // forces in the same order (coupling/contact_potential.cpp).
-  for (const auto& b : sim.other_bodies)
-    if (!dynamic_cast<const RigidBody<D>*>(b.get())) refuse("parts", fmt::format("FE parts ({})", b->name()));
+  // forces in the same order (coupling/contact_potential.cpp). FE bodies: every rank steps
+  // every node too, from every element's forces (fem/fe_partition.cpp).
   // A programmed burn is per particle, by id (each rank keeps the whole table of lighting
   // times): it runs on whatever particles a rank holds. Gravity: its work is an exact sum over
   // the owned particles, its table of start positions every rank's (boundary/gravity.cpp).
-  // Contacts: with rigid bodies only, as FE parts are refused above.
-  for (const auto& i : sim.interactions)
-    if (!dynamic_cast<const ProgrammedBurn<D>*>(i.get()) && !dynamic_cast<const Gravity<D>*>(i.get()) &&
-        !dynamic_cast<const ContactPotential<D>*>(i.get()))
-      refuse("boundaries", fmt::format("interactions such as ties and boundaries other than symmetry planes, gravity "
-                                       "and contacts ({})", i->name()));
+  // The boundaries on nodes (fixed, prescribed velocity, pressure, transmitting) act on every
+  // rank's copy of the nodes alike. Contacts: the particles' pairs merged in rank order. Ties:
+  // the bound particles' forces gathered from their owners (coupling/tied_interface_ranks.cpp).
   // SPH gauges sample rank 0's gathered view, whose mirror ghosts are one rank's
-  // (SphSystem::gather_with_ghosts), so they read what they read on one rank.
-  if (!model.fe_gauges.empty()) refuse("gauges", "FE gauges");
-  if (model.culvert) refuse("culvert", "culvert measures");
-  if (sim.run.dt_floor_action == RunControls::DtFloorAction::Erode) refuse("run.min_time_step_action", "erosion at the time-step floor");
-  sim.sph->set_comm(Comm::world());
+  // (SphSystem::gather_with_ghosts), so they read what they read on one rank; FE gauges and
+  // the culvert measures rank 0's gathered elements (FeBody::AllElements).
+  if (sim.run.dt_floor_action == RunControls::DtFloorAction::Erode && sim.sph)
+    refuse("run.min_time_step_action", "erosion of SPH particles at the time-step floor");
+  if (sim.sph) sim.sph->set_comm(Comm::world());
+  for (const auto& b : sim.other_bodies)
+    if (auto* fe = dynamic_cast<FeBody<D>*>(b.get())) fe->set_comm(Comm::world());
 }
 
 /// A refusal some ranks met and others not (a rank's checkpoint file missing or corrupt): every
@@ -143,7 +138,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   // The model's particles: before the split every rank holds them all; a distributed restart
   // holds its own share (and a halo).
   uint64_t particles = sim.sph ? sim.sph->p.n_real : 0;
-  if (dist && resuming) particles = comm.sum(static_cast<uint64_t>(sim.sph->own_end() - sim.sph->own_begin()));
+  if (dist && resuming && sim.sph) particles = comm.sum(static_cast<uint64_t>(sim.sph->own_end() - sim.sph->own_begin()));
   if (dist) {
     listing.line(fmt::format("distributed over {} ranks (MPI): rank 0 writes the output; a checkpoint is a file per rank, "
                              "and a restart takes {} ranks", comm.size(), comm.size()));
@@ -181,7 +176,9 @@ int run_dim(const Params& root, const RunArgs& args) {
   // Every output goes through here: collective (the particles gathered on rank 0), written by rank 0.
   auto output = [&](auto&& write) {
     std::optional<typename SphSystem<D>::AllParticles> all;
-    if (dist) all.emplace(*sim.sph);
+    std::optional<typename FeBody<D>::AllElements> elements;
+    if (dist && sim.sph) all.emplace(*sim.sph);
+    if (dist && model.fe) elements.emplace(*model.fe);
     if (lead) write(*out_file);
   };
   if (resuming)
@@ -203,11 +200,36 @@ int run_dim(const Params& root, const RunArgs& args) {
   install_stop_signals();
   // A stop (energy limit, time-step floor, NaN or negative volume: solver/simulation.hpp)
   // writes the failed state first; a checkpoint writer would hook in here too.
-  sim.on_stop = [&](const NumericalError&) { output([](RunOutput<D>& o) { o.write_last(); }); };
+  // [run] output_pieces = "per_rank": every rank writes its piece of a frame, rank 0 the index
+  // (io/field_pieces.hpp); otherwise rank 0 writes each frame whole, from the gathered view.
+  std::unique_ptr<FieldPieces<D>> pieces;
+  if (dist && sim.run.output_per_rank)
+    pieces = std::make_unique<FieldPieces<D>>(args.out_dir, model, comm, lead ? &out_file->x0_by_id() : nullptr);
+  auto piece_fields = [&] {
+    const auto index = pieces->write(lead ? out_file->frames() : 0);
+    if (lead) out_file->write_fields(&index);
+  };
+  sim.on_stop = [&](const NumericalError&) {
+    if (!pieces) {
+      output([](RunOutput<D>& o) { o.write_last(); });
+      return;
+    }
+    // As write_last: a history row, and the fields unless written at this time (rank 0 knows).
+    try {
+      output([](RunOutput<D>& o) { o.write_history(); });
+      const bool current = comm.max(lead && out_file->fields_current() ? 1.0 : 0.0) > 0.0;
+      if (!current) piece_fields();
+    } catch (const OutputError& e) {
+      listing.line(fmt::format("warning: last output not written: {}", e.what()));
+    }
+  };
   sim.on_note = [&](const std::string& note) { listing.file_only(note); };
   if (lead) out_file->set_overrides(args.sets);
   auto history = [&] { output([](RunOutput<D>& o) { o.write_history(); }); };
-  auto fields = [&] { output([](RunOutput<D>& o) { o.write_fields(); }); };
+  auto fields = [&] {
+    if (pieces) piece_fields();
+    else output([](RunOutput<D>& o) { o.write_fields(); });
+  };
   auto summary = [&](bool ok, const std::string& why, double w) {
     output([&](RunOutput<D>& o) { o.write_summary(ok, why, w); });
   };
@@ -284,7 +306,7 @@ int run_dim(const Params& root, const RunArgs& args) {
       progress.update(sim.time, sim.dt, sim.cycle, err);
     }
     progress.finish();
-    if (dist) {  // each rank's share at the end (docs/validation.md, Distributed runs)
+    if (dist && sim.sph) {  // each rank's share at the end (docs/validation.md, Distributed runs)
       const auto st = sim.sph->domain_stats();
       std::vector<uint8_t> mine(sizeof st);
       std::memcpy(mine.data(), &st, sizeof st);
@@ -334,7 +356,8 @@ int run_dim(const Params& root, const RunArgs& args) {
     return exit_code::numerical;
   } catch (const OutputError& e) {
     // Disk full or a size limit: what was written before is complete (io/run_output.hpp).
-    // Only rank 0 writes, so only it is here: no gather for the summary (the others wait).
+    // Only rank 0 writes (but a frame's pieces, whose failure every rank meets), so it may be
+    // alone here: no gather for the summary (the others wait).
     fmt::print("\n");
     try {
       if (!dist) summary(false, e.what(), wall());
@@ -342,7 +365,8 @@ int run_dim(const Params& root, const RunArgs& args) {
     }
     if (!aside.empty()) listing.line(fmt::format("the earlier results are kept in {}", aside));
     listing.line(fmt::format("ERROR TERMINATION: output: {}", e.what()));
-    if (dist) comm.abort(exit_code::output);  // the other ranks wait in the next gather
+    if (dist && !lead) fmt::print(stderr, "rank {}: ERROR TERMINATION: output: {}\n", comm.rank(), e.what());
+    if (dist) comm.abort(exit_code::output);  // the other ranks may wait in the next gather
     return exit_code::output;
   }
 }

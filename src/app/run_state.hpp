@@ -2,10 +2,13 @@
 // What a checkpoint of a `bastion run` holds besides the output folder's counters: the
 // simulation (bodies, interactions, energy reference), the SPH gauges and the time loop's
 // schedule (next field, history and checkpoint times), in this order (io/checkpoint.hpp).
+#include <fmt/format.h>
+
 #include <exception>
 #include <string>
 
 #include "core/error.hpp"
+#include "parallel/comm.hpp"
 #include "model/build.hpp"
 #include "solver/state_visitor.hpp"
 
@@ -35,6 +38,18 @@ void visit_model_state(StateVisitor& v, Model<D>& m, LoopState& loop) {
   v.value("next_hist", loop.next_hist);
   v.value("next_checkpoint", loop.next_checkpoint);
   v.value("warned", loop.warned);
+  // The rank count that wrote it: each rank's file holds its own share of the SPH particles and
+  // the FE elements (its copies of the others' elements are stale), so a restart takes as many.
+  const Comm& comm = Comm::world();
+  const uint32_t ranks_now = static_cast<uint32_t>(comm.size()), rank_now = static_cast<uint32_t>(comm.rank());
+  uint32_t ranks = ranks_now, rank = rank_now;
+  v.value("ranks", ranks);
+  v.value("rank", rank);
+  if (v.loading() && (ranks != ranks_now || rank != rank_now))
+    throw std::runtime_error(fmt::format("written by rank {} of a run on {} MPI rank(s), read by rank {} of {}: a restart "
+                                         "takes the rank count of the run that wrote it ({})",
+                                         rank, ranks, rank_now, ranks_now,
+                                         ranks > 1 ? fmt::format("mpirun -np {}", ranks) : "no mpirun"));
 }
 
 /// A restart's load: the records in order into the model that wrote them. A state the loaders

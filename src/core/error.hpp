@@ -36,6 +36,10 @@ class InputError : public std::runtime_error {
 class NumericalError : public std::runtime_error {
  public:
   NumericalError(const std::string& what_failed, double time_s, const std::string& message);
+  /// The whole message as another NumericalError's what() (a stop one MPI rank found, raised
+  /// on every rank with that rank's words).
+  struct Verbatim {};
+  NumericalError(Verbatim, const std::string& whole, double time_s) : std::runtime_error(whole), time_(time_s) {}
   double time() const { return time_; }
 
  private:
@@ -49,6 +53,9 @@ class OutputError : public std::runtime_error {
  public:
   /// `error_number`: errno of the failed call (ENOSPC, EFBIG and EDQUOT add a hint), 0 if none.
   OutputError(const std::string& path, const std::string& message, int error_number = 0);
+  /// Another OutputError's whole message (one MPI rank's failed write, raised on every rank).
+  OutputError(NumericalError::Verbatim, const std::string& whole, int error_number)
+      : std::runtime_error(whole), errno_(error_number) {}
   int error_number() const { return errno_; }
 
  private:

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/cell_index.hpp"
+#include "coupling/tied_interface_ranks.hpp"
 #include "solver/simulation.hpp"
 
 namespace bastion {
@@ -174,7 +175,10 @@ void TiedInterface<D>::setup(Simulation<D>& sim) {
     throw InputError(opt_.where, "part", "ties need dimension = 2 or 3");
   } else {
     if (!sim.sph) throw InputError(opt_.where, "sph_body", fmt::format("{}: the run has no SPH body", name()));
-    const auto& p = sim.sph->p;
+    // Distributed: the bindings are made on every rank from all the particles, in the one-rank order.
+    const bool ranks = sim.sph->distributed();
+    const Particles<D> everyone = ranks ? gather_everywhere(*sim.sph) : Particles<D>{};
+    const auto& p = ranks ? everyone : sim.sph->p;
     const auto& names = sim.sph->body_names();
     const auto bit = std::find(names.begin(), names.end(), opt_.sph_body);
     if (bit == names.end())
@@ -339,10 +343,13 @@ void TiedInterface<D>::setup(Simulation<D>& sim) {
     // Start glued: the particle takes the interpolated velocity (the initial velocities of one
     // material agree, so this only removes round-off differences).
     auto& pm = sim.sph->p;
-    for (const auto& bd : bind_) {
+    if (ranks) refresh_local(*sim.sph);
+    for (size_t b = 0; b < bind_.size(); ++b) {
+      const Binding& bd = bind_[b];
       Vec<D> v{};
       for (int k = 0; k < bd.count; ++k) v += bd.w[k] * fe_->nodes.v[bd.node[k]];
-      pm.v[bd.index] = v;
+      const size_t i = ranks ? local_[b] : bd.index;
+      if (i != kNotHere) pm.v[i] = v;
     }
   }
 }
@@ -372,15 +379,15 @@ void TiedInterface<D>::refresh_indices(const Particles<D>& p, double time) {
 
 template <int D>
 void TiedInterface<D>::prepare(Simulation<D>& sim, double time) {
-  refresh_indices(sim.sph->p, time);
+  if (sim.sph->distributed()) refresh_local(*sim.sph);
+  else refresh_indices(sim.sph->p, time);
 }
 
 template <int D>
-void TiedInterface<D>::record_particle_residual(Simulation<D>& sim) {
+void TiedInterface<D>::record_particle_residual(const Particles<D>& p) {
   // Particles of the body within two kernel supports (4 h) of a tied particle: those whose
   // sums miss the FE side, and those whose sums use their B^-1 (corrected gradients), found
   // through a cell grid over the tied particles; the tied ones are corrected at their nodes.
-  auto& p = sim.sph->p;
   double hmax = 0.0;
   for (size_t i = 0; i < p.n_real; ++i)
     if (p.body[i] == body_) hmax = std::max(hmax, p.h[i]);
@@ -421,10 +428,14 @@ void TiedInterface<D>::record_particle_residual(Simulation<D>& sim) {
 
 template <int D>
 void TiedInterface<D>::forces(Simulation<D>& sim, double time) {
+  if (sim.sph->distributed()) {
+    forces_ranks(sim);
+    return;
+  }
   refresh_indices(sim.sph->p, time);
   auto& p = sim.sph->p;
   if (opt_.initial_equilibrium && !recorded_p_) {
-    record_particle_residual(sim);
+    record_particle_residual(p);
     recorded_p_ = true;
   }
   for (size_t k = 0; k < near_idx_.size(); ++k) {
@@ -464,6 +475,10 @@ void TiedInterface<D>::constrain(Simulation<D>& sim, double) {
       if ((n.fixed[i] >> k) & 1u) { a[k] = 0.0; n.v[i][k] = 0.0; }
     n.a[i] = a;
   }
+  if (sim.sph->distributed()) {
+    constrain_particles_ranks(sim);
+    return;
+  }
   auto& p = sim.sph->p;
   for (const auto& bd : bind_) {
     Vec<D> a{}, v{};
@@ -489,7 +504,8 @@ double TiedInterface<D>::correction_work(const Simulation<D>& sim) const {
 
 template <int D>
 void TiedInterface<D>::end_step(Simulation<D>& sim, double) {
-  if (!near_idx_.empty() || !node_f_.empty()) work_ = correction_work(sim);
+  if (!near_idx_.empty() || !node_f_.empty())
+    work_ = sim.sph->distributed() ? correction_work_ranks(sim) : correction_work(sim);
 }
 
 template class TiedInterface<1>;

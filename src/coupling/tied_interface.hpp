@@ -124,7 +124,21 @@ class TiedInterface final : public Interaction<D> {
  private:
   void refresh_indices(const Particles<D>& p, double time);
   void check_loaded() const;  // a restored state's indices and lengths, or std::runtime_error
-  void record_particle_residual(Simulation<D>& sim);
+  /// The residual of the particles near the tie, from `p` (the store, or every rank's particles).
+  void record_particle_residual(const Particles<D>& p);
+  // Distributed runs (coupling/tied_interface_ranks.cpp): every rank keeps every binding and
+  // every near particle, with the indices of the one-rank store at set-up; each rank serves the
+  // particles it owns (local_, near_local_: their place in its store, or kNotHere), and the
+  // bound particles' forces and the correction work are gathered so that every rank adds them
+  // to its copy of the nodes in the one-rank order.
+  static constexpr size_t kNotHere = static_cast<size_t>(-1);
+  void refresh_local(const SphSystem<D>& sph);
+  void forces_ranks(Simulation<D>& sim);
+  void constrain_particles_ranks(Simulation<D>& sim);
+  double correction_work_ranks(const Simulation<D>& sim) const;
+  std::vector<size_t> local_, near_local_;
+  uint64_t seen_builds_ = static_cast<uint64_t>(-1);
+  std::vector<Vec<D>> bound_f_;  // per binding: its particle's force (N, whole ring), from its owner
   double correction_work(const Simulation<D>& sim) const;
   Options opt_;
   FeBody<D>* fe_;

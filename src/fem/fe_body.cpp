@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/exact_sum.hpp"
 #include "fem/fe_body_detail.hpp"
 #include "fem/fe_kernels.hpp"
 #include "solver/bad_points.hpp"
@@ -243,14 +245,14 @@ void FeBody<D>::rates(double dt) {
   BadPoints bad;  // over all blocks, by global element number
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
-    const size_t ne = b.size();
+    const size_t lo = own_begin(bi), hi = own_end(bi);  // this rank's elements (all on one rank)
     const int* conn = b.conn.data();
     const size_t g0 = b.global_offset;
     if (b.type == ElementType::Quad4) {
       if constexpr (D == 2) {
         const bool axi = opt_.axisymmetric;
 #pragma omp parallel for schedule(static)
-        for (size_t e = 0; e < ne; ++e) {
+        for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;  // eroded: no shape check, no rates
           double x[4], y[4], vx[4], vy[4];
           for (int c = 0; c < 4; ++c) {
@@ -287,7 +289,7 @@ void FeBody<D>::rates(double dt) {
     } else if (b.type == ElementType::Hex8) {
       if constexpr (D == 3) {
 #pragma omp parallel for schedule(static)
-        for (size_t e = 0; e < ne; ++e) {
+        for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;
           double x[8], y[8], z[8], vx[8], vy[8], vz[8];
           for (int c = 0; c < 8; ++c) {
@@ -317,7 +319,7 @@ void FeBody<D>::rates(double dt) {
       }
     } else {  // truss: axial rate in the bar's own frame, L(0,0) = (v2 - v1).n / l
 #pragma omp parallel for schedule(static)
-      for (size_t e = 0; e < ne; ++e) {
+      for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         const int n1 = conn[2 * e], n2 = conn[2 * e + 1];
         const Vec<D> dx = nodes.x[n2] - nodes.x[n1];
@@ -335,11 +337,12 @@ void FeBody<D>::rates(double dt) {
       }
     }
   }
-  if (!bad.empty())
+  agree_on_bad(bad, [&] {
     bad_elements(bad, time_, [&](size_t bi, size_t e) {
       const char* q = blocks[bi].type == ElementType::Quad4 ? "area" : blocks[bi].type == ElementType::Hex8 ? "volume" : "length";
       return fmt::format("{} {:.6g}", q, blocks[bi].vol[e]);
     });
+  });
 }
 
 // ---- material update: the one material-point update, one point per element -------------------
@@ -352,18 +355,18 @@ void FeBody<D>::update_materials(double dt, double time) {
     FeBlock& b = blocks[bi];
     const FePart& part = parts[b.part];
     const Material& mat = *part.material;
-    const size_t ne = b.size();
+    const size_t ne = b.size(), lo = own_begin(bi), hi = own_end(bi);  // this rank's elements
     std::vector<uint8_t> erode_flag(ne, 0);
     if (b.type == ElementType::Truss2) {
 #pragma omp parallel for schedule(dynamic, 64)
-      for (size_t e = 0; e < ne; ++e) {
+      for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         update_truss(b, e, dt);
         if (b.pt.status[e] & kEroded) erode_flag[e] = 1;
       }
     } else {
 #pragma omp parallel for schedule(static)
-      for (size_t e = 0; e < ne; ++e) {
+      for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         PointState st = b.pt.gather(e);
         const double rho_new = b.mass[e] / b.vol[e];
@@ -404,9 +407,10 @@ void FeBody<D>::update_materials(double dt, double time) {
         b.pt.scatter(e, st);
       }
     }
-    for (size_t e = 0; e < ne; ++e)
+    for (size_t e = lo; e < hi; ++e)
       if (erode_flag[e]) eroded_now.emplace_back(bi, e);
   }
+  share_erosions(eroded_now);  // distributed: every rank's, on every rank
   if (!eroded_now.empty()) erode_bookkeeping(eroded_now);
   check_state(time);
 }
@@ -502,12 +506,17 @@ template <int D>
 void FeBody<D>::stable_dt(StepLimit& limit) const {
   // dt = TSSFAC L / (Q + sqrt(Q^2 + c^2)), Q = Q1 c + Q2 L |D_kk| in compression
   // [LSD "Time step control" with bulk viscosity], L the characteristic length.
+  // Per block the smallest (lowest element among equals); distributed, each rank's candidate
+  // per block is shared, and the lowest rank wins among equals: the element a serial loop finds.
+  struct Best {
+    double dt;
+    uint64_t who;
+  };
+  std::vector<Best> best(blocks.size(), Best{limit.dt, kNone});
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
     const BulkViscosity& bv = parts[b.part].bulk_viscosity;
-    double best = limit.dt;
-    size_t who = kNone;
-    for (size_t e = 0; e < b.size(); ++e) {
+    for (size_t e = own_begin(bi); e < own_end(bi); ++e) {
       if (b.pt.status[e] & kEroded) continue;
       const double c = b.pt.c[e];
       const double l = b.length[e];
@@ -516,10 +525,25 @@ void FeBody<D>::stable_dt(StepLimit& limit) const {
       const double denom = Q + std::sqrt(Q * Q + c * c);
       if (!(denom > 0.0)) continue;
       const double dt = opt_.cfl * l / denom;
-      if (dt < best) { best = dt; who = e; }
+      if (dt < best[bi].dt) best[bi] = Best{dt, e};
     }
-    if (who != kNone) limit.consider_lazy(best, [&] { return describe(bi, who); }, b.global_offset + who);
   }
+  if (distributed()) {
+    std::vector<uint8_t> mine(best.size() * sizeof(Best));
+    std::memcpy(mine.data(), best.data(), mine.size());
+    const auto all = comm_->allgather(mine);
+    for (size_t bi = 0; bi < blocks.size(); ++bi) {
+      best[bi] = Best{limit.dt, kNone};
+      for (const auto& r : all) {
+        Best q;
+        std::memcpy(&q, r.data() + bi * sizeof(Best), sizeof q);
+        if (q.who != kNone && q.dt < best[bi].dt) best[bi] = q;
+      }
+    }
+  }
+  for (size_t bi = 0; bi < blocks.size(); ++bi)
+    if (best[bi].who != kNone)
+      limit.consider_lazy(best[bi].dt, [&] { return describe(bi, best[bi].who); }, blocks[bi].global_offset + best[bi].who);
 }
 
 template <int D>
@@ -534,20 +558,32 @@ std::vector<typename FeBody<D>::PartSummary> FeBody<D>::part_summary() const {
     else out[p].energy.kinetic += k;
     out[p].momentum += (nodes.m[i] * rf) * nodes.v[i];
   }
+  // The elements' sums are exact (core/exact_sum.hpp), over this rank's elements and then over
+  // the ranks: the same bits for any split. Per part: internal, eroded, mass, eroded count.
+  std::vector<ExactSum> sums(4 * parts.size());
+  const bool local = sums_local();
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
-    PartSummary& s = out[b.part];
-    for (size_t e = 0; e < b.size(); ++e) {
+    ExactSum* ps = sums.data() + 4 * b.part;
+    const size_t lo = local ? 0 : own_begin(bi), hi = local ? b.size() : own_end(bi);
+    for (size_t e = lo; e < hi; ++e) {
       const double u = b.mass[e] * b.pt.e[e] * rf;
-      s.mass += b.mass[e] * rf;
+      ps[2].add(b.mass[e] * rf);
       if (b.pt.status[e] & kEroded) {
-        s.energy.eroded += u;
-        s.eroded++;
+        ps[1].add(u);
+        ps[3].add(1.0);
       } else {
-        s.energy.internal += u;
+        ps[0].add(u);
       }
     }
-    s.energy.hourglass += hg_energy_[bi] * rf;
+    out[b.part].energy.hourglass += hg_energy_[bi] * rf;
+  }
+  if (!local) comm_->sum(sums);
+  for (size_t p = 0; p < parts.size(); ++p) {
+    out[p].energy.internal += sums[4 * p].value();
+    out[p].energy.eroded += sums[4 * p + 1].value();
+    out[p].mass += sums[4 * p + 2].value();
+    out[p].eroded += static_cast<size_t>(sums[4 * p + 3].value());
   }
   return out;
 }
@@ -613,9 +649,9 @@ void FeBody<D>::check_state(double time) const {
   BadPoints bad;
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
-    const size_t ne = b.size(), g0 = b.global_offset;
+    const size_t lo = own_begin(bi), hi = own_end(bi), g0 = b.global_offset;
 #pragma omp parallel for schedule(static)
-    for (size_t e = 0; e < ne; ++e) {
+    for (size_t e = lo; e < hi; ++e) {
       if (b.pt.status[e] & kEroded) continue;
       const double rho = b.pt.rho[e];
       if (!(std::isfinite(rho) && rho > 0.0)) bad.offer(g0 + e, BadPoints::below_zero(rho), "density is not finite and positive");
@@ -625,11 +661,12 @@ void FeBody<D>::check_state(double time) const {
         bad.offer(g0 + e, kInf, "deviatoric stress is not finite");
     }
   }
-  if (!bad.empty())
+  agree_on_bad(bad, [&] {
     bad_elements(bad, time, [&](size_t bi, size_t e) {
       const FeBlock& b = blocks[bi];
       return fmt::format("rho = {:.6g}, e = {:.6g}, p = {:.6g}", b.pt.rho[e], b.pt.e[e], b.pt.p[e]);
     });
+  });
   size_t bad_node = kNone;
   for (size_t i = 0; i < nodes.size(); ++i) {
     bool ok = true;

@@ -47,6 +47,7 @@
 #include "geometry/mesh.hpp"
 #include "materials/material.hpp"
 #include "materials/point_arrays.hpp"
+#include "parallel/comm.hpp"
 #include "solver/bad_points.hpp"
 #include "solver/body.hpp"
 
@@ -167,7 +168,43 @@ class FeBody final : public Body<D> {
   /// Hourglass energy per element block (J, whole-body units).
   double hourglass_energy() const;
 
+  // ---- distributed runs (issue 15; fem/fe_partition.cpp) --------------------------------
+  // Every rank holds every node and steps them all (a node update is a few flops); the
+  // elements, where the cost is, are split: each block in equal contiguous stretches, one per
+  // rank. After the forces every rank has every element's corner forces (allgathered), so each
+  // node sums its slots in the one-rank order and the nodes stay the same bits on every rank:
+  // boundaries, contacts and gauges then work on nodes as on one rank.
+  void set_comm(const Comm& comm);
+  bool distributed() const { return comm_ != nullptr && comm_->distributed(); }
+  const Comm* comm() const { return comm_; }
+  /// This rank's elements of block bi: [own_begin(bi), own_end(bi)) (all of them on one rank).
+  size_t own_begin(size_t bi) const { return own_.empty() ? 0 : own_[bi].first; }
+  size_t own_end(size_t bi) const { return own_.empty() ? blocks[bi].size() : own_[bi].second; }
+  /// While alive, rank `root` holds every element's state (from its owner) and its sums are
+  /// local, as one rank's: the writers of io/ and the gauges read it there. Collective.
+  class AllElements {
+   public:
+    explicit AllElements(FeBody& b, int root = 0);
+    ~AllElements();
+    AllElements(const AllElements&) = delete;
+    AllElements& operator=(const AllElements&) = delete;
+
+   private:
+    FeBody& b_;
+    bool on_ = false;
+  };
+
  private:
+  /// Every rank's corner forces and hourglass power of its elements onto every rank.
+  void share_element_forces();
+  /// Every rank's newly eroded elements (block, index), merged in element order; each rank marks
+  /// the others' on its copy. Collective.
+  void share_erosions(std::vector<std::pair<size_t, size_t>>& newly);
+  /// A stop one rank found (bad elements): every rank throws the message of the rank with the
+  /// worst element, so all stop together naming it. `mine`: this rank's error, if any. Collective.
+  void agree_on_bad(const BadPoints& bad, const std::function<void()>& raise) const;
+  /// Sums over the elements: exact, so the same bits for any split (local in an AllElements view).
+  bool sums_local() const { return !distributed() || all_view_; }
   void update_truss(FeBlock& b, size_t e, double dt);
   void erode_bookkeeping(const std::vector<std::pair<size_t, size_t>>& newly_eroded);
   [[noreturn]] void bad_element(size_t block, size_t e, double time, const std::string& what) const;
@@ -189,6 +226,10 @@ class FeBody final : public Body<D> {
   std::vector<double> hg_energy_;                   // per block, accumulated (per-radian units)
   double last_dt_ = 0.0;
   double time_ = 0.0;
+  const Comm* comm_ = nullptr;
+  std::vector<std::pair<size_t, size_t>> own_;  // per block: this rank's [begin, end)
+  bool all_view_ = false;
+  std::vector<std::vector<uint8_t>> recv_;      // share_element_forces' buffers, kept
 };
 
 }  // namespace bastion

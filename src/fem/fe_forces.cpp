@@ -17,7 +17,7 @@ void FeBody<D>::internal_forces(double time) {
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
     const FePart& part = parts[b.part];
-    const size_t ne = b.size();
+    const size_t lo = own_begin(bi), hi = own_end(bi);  // this rank's elements
     const int* conn = b.conn.data();
     Vec<D>* fs = slot_force_.data() + b.slot_offset;
     double* hgp = hg_power_[bi].data();
@@ -27,7 +27,7 @@ void FeBody<D>::internal_forces(double time) {
       if constexpr (D == 2) {
         const bool axi = opt_.axisymmetric;
 #pragma omp parallel for schedule(static)
-        for (size_t e = 0; e < ne; ++e) {
+        for (size_t e = lo; e < hi; ++e) {
           Vec<D>* f = fs + 4 * e;
           if (b.pt.status[e] & kEroded) {
             for (int c = 0; c < 4; ++c) f[c] = Vec<D>{};
@@ -83,7 +83,7 @@ void FeBody<D>::internal_forces(double time) {
     } else if (b.type == ElementType::Hex8) {
       if constexpr (D == 3) {
 #pragma omp parallel for schedule(static)
-        for (size_t e = 0; e < ne; ++e) {
+        for (size_t e = lo; e < hi; ++e) {
           Vec<D>* f = fs + 8 * e;
           if (b.pt.status[e] & kEroded) {
             for (int c = 0; c < 8; ++c) f[c] = Vec<D>{};
@@ -161,7 +161,7 @@ void FeBody<D>::internal_forces(double time) {
     } else {
       // Truss: tension N > 0 pulls the end nodes together: f_1 = N n, f_2 = -N n.
 #pragma omp parallel for schedule(static)
-      for (size_t e = 0; e < ne; ++e) {
+      for (size_t e = lo; e < hi; ++e) {
         const int n1 = conn[2 * e], n2 = conn[2 * e + 1];
         const Vec<D> dx = nodes.x[n2] - nodes.x[n1];
         const double l = norm(dx);
@@ -172,6 +172,13 @@ void FeBody<D>::internal_forces(double time) {
         hgp[e] = 0.0;
       }
     }
+  }
+  share_element_forces();  // distributed: every element's corner forces and hourglass power here
+  for (size_t bi = 0; bi < blocks.size(); ++bi) {
+    const FeBlock& b = blocks[bi];
+    const size_t ne = b.size();
+    const double* hgp = hg_power_[bi].data();
+    const double Qh = parts[b.part].hourglass.coefficient;
     if (dt > 0.0 && Qh > 0.0 && b.type != ElementType::Truss2) {
       double sum = 0.0;
       for (size_t e = 0; e < ne; ++e) sum += hgp[e];

@@ -7,16 +7,33 @@
 namespace bastion {
 
 template <int D>
-void write_fe_vtu(const std::string& path, const FeBody<D>& body) {
+std::pair<std::vector<vtk::DataArray>, std::vector<vtk::DataArray>> write_fe_vtu(const std::string& path,
+                                                                               const FeBody<D>& body, bool own_only) {
   const auto& nd = body.nodes;
-  const size_t nn = nd.size();
+  // The nodes written: all, or those of this rank's elements, in node order.
+  std::vector<int32_t> local(nd.size(), own_only ? -1 : 0);
+  if (own_only) {
+    for (size_t bi = 0; bi < body.blocks.size(); ++bi) {
+      const FeBlock& b = body.blocks[bi];
+      for (size_t e = body.own_begin(bi); e < body.own_end(bi); ++e)
+        for (int c = 0; c < b.nodes_per(); ++c) local[b.conn[e * b.nodes_per() + c]] = 0;
+    }
+  }
+  std::vector<size_t> kept;
+  for (size_t i = 0; i < nd.size(); ++i)
+    if (local[i] == 0) {
+      local[i] = static_cast<int32_t>(kept.size());
+      kept.push_back(i);
+    }
+  const size_t nn = kept.size();
   std::vector<std::array<double, 3>> pts(nn, {0.0, 0.0, 0.0});
   std::vector<double> vel(3 * nn, 0.0), disp(3 * nn, 0.0);
-  for (size_t i = 0; i < nn; ++i)
+  for (size_t j = 0; j < nn; ++j)
     for (int k = 0; k < D; ++k) {
-      pts[i][k] = nd.x[i][k];
-      vel[3 * i + k] = nd.v[i][k];
-      disp[3 * i + k] = nd.x[i][k] - nd.x0[i][k];
+      const size_t i = kept[j];
+      pts[j][k] = nd.x[i][k];
+      vel[3 * j + k] = nd.v[i][k];
+      disp[3 * j + k] = nd.x[i][k] - nd.x0[i][k];
     }
   const size_t ne = body.element_count();
   std::vector<int32_t> conn, offsets, part_id;
@@ -37,8 +54,9 @@ void write_fe_vtu(const std::string& path, const FeBody<D>& body) {
     const uint8_t vt = b.type == ElementType::Truss2 ? vtk::VTK_LINE
                        : b.type == ElementType::Quad4 ? vtk::VTK_QUAD
                                                       : vtk::VTK_HEXAHEDRON;
-    for (size_t e = 0; e < b.size(); ++e) {
-      for (int c = 0; c < npe; ++c) conn.push_back(b.conn[e * npe + c]);
+    const size_t e0 = own_only ? body.own_begin(bi) : 0, e1 = own_only ? body.own_end(bi) : b.size();
+    for (size_t e = e0; e < e1; ++e) {
+      for (int c = 0; c < npe; ++c) conn.push_back(local[b.conn[e * npe + c]]);
       offsets.push_back(static_cast<int32_t>(conn.size()));
       types.push_back(vt);
       const Sym3 sg = body.element_stress(bi, e);
@@ -65,6 +83,7 @@ void write_fe_vtu(const std::string& path, const FeBody<D>& body) {
                                         {"part_id", 1, part_id}};
   for (auto& [name, vals] : extra) cell_data.push_back({name, 1, std::move(vals)});
   vtk::write_vtu(path, pts, conn, offsets, types, point_data, cell_data);
+  return {std::move(point_data), std::move(cell_data)};
 }
 
 template <int D>
@@ -93,11 +112,11 @@ std::vector<double> matsum_row(const FeBody<D>& body, double time) {
   return r;
 }
 
-template void write_fe_vtu<1>(const std::string&, const FeBody<1>&);
+template std::pair<std::vector<vtk::DataArray>, std::vector<vtk::DataArray>> write_fe_vtu<1>(const std::string&, const FeBody<1>&, bool);
 template std::vector<std::string> matsum_columns<1>(const FeBody<1>&);
 template std::vector<double> matsum_row<1>(const FeBody<1>&, double);
-template void write_fe_vtu<2>(const std::string&, const FeBody<2>&);
-template void write_fe_vtu<3>(const std::string&, const FeBody<3>&);
+template std::pair<std::vector<vtk::DataArray>, std::vector<vtk::DataArray>> write_fe_vtu<2>(const std::string&, const FeBody<2>&, bool);
+template std::pair<std::vector<vtk::DataArray>, std::vector<vtk::DataArray>> write_fe_vtu<3>(const std::string&, const FeBody<3>&, bool);
 template std::vector<std::string> matsum_columns<2>(const FeBody<2>&);
 template std::vector<std::string> matsum_columns<3>(const FeBody<3>&);
 template std::vector<double> matsum_row<2>(const FeBody<2>&, double);

@@ -15,11 +15,16 @@
 #include <vector>
 
 #include "fem/fe_body.hpp"
+#include "io/vtk_writer.hpp"
 
 namespace bastion {
 
+/// The body as a .vtu; `own_only`: this rank's elements only (a distributed run's piece) with
+/// the nodes they use. Returns the point and cell arrays written (a piece index lists them).
 template <int D>
-void write_fe_vtu(const std::string& path, const FeBody<D>& body);
+std::pair<std::vector<vtk::DataArray>, std::vector<vtk::DataArray>> write_fe_vtu(const std::string& path,
+                                                                               const FeBody<D>& body,
+                                                                               bool own_only = false);
 
 template <int D>
 std::vector<std::string> matsum_columns(const FeBody<D>& body);

@@ -164,8 +164,8 @@ CheckpointFile parse_checkpoint(std::string s, const std::string& path, int dime
     refuse(path, "not a Bastion checkpoint (no BASTION-CKPT header)");
   if (s.size() < kHeader) refuse(path, fmt::format("truncated: {} bytes, the header alone is {}", s.size(), kHeader));
   const auto version = get<uint32_t>(s, 16);
-  // Versions 2 and 3 lack the SPH split among ranks (a restart reads every record in order, so
-  // it refuses them), and version 2's scenario hash was of the file's bytes; start_from takes
+  // Versions 2 to 4 lack the SPH split among ranks or the rank count (a restart reads every
+  // record in order, so it refuses them), and version 2's scenario hash was of the file's bytes; start_from takes
   // records by name and serves all three.
   if (version < 2 || version > kCheckpointVersion)
     refuse(path, fmt::format("format version {}, this bastion reads versions 2 to {}", version, kCheckpointVersion));
@@ -186,10 +186,10 @@ CheckpointFile parse_checkpoint(std::string s, const std::string& path, int dime
     refuse(path, fmt::format("format version 2, whose scenario identity was the file's bytes: a restart cannot check it "
                              "against {}; use [run] start_from = \"{}\" in a scenario to go on from it",
                              scenario, path));
-  if (expected_hash != 0 && version == 3)
-    refuse(path, fmt::format("format version 3, written by an earlier bastion: a restart reads version {} only; use "
+  if (expected_hash != 0 && version > 2 && version < kCheckpointVersion)
+    refuse(path, fmt::format("format version {}, written by an earlier bastion: a restart reads version {} only; use "
                              "[run] start_from = \"{}\" in a scenario to go on from it",
-                             kCheckpointVersion, path));
+                             version, kCheckpointVersion, path));
   if (expected_hash != 0 && f.scenario_hash != expected_hash)
     refuse(path, fmt::format("written by a different scenario than {} (scenario hash {:016x}, the file's {:016x}); "
                              "to start a changed scenario from it use [run] start_from",

@@ -15,7 +15,9 @@
 #include "core/error.hpp"
 #include "fem/fe_output.hpp"
 #include "fem/rigid_body.hpp"
+#include "io/field_pieces.hpp"
 #include "io/vtk_writer.hpp"
+#include "parallel/comm.hpp"
 
 namespace bastion {
 
@@ -235,52 +237,28 @@ RunOutput<D>::~RunOutput() {
 }
 
 template <int D>
-void RunOutput<D>::write_fields() {
+void RunOutput<D>::write_fields(const std::array<std::string, 2>* pieces) {
+  // pieces: a distributed run's frame written a piece per rank, its indexes {FE, particles}
+  // written already (io/field_pieces.hpp); result.pvd lists them in the place of the files.
   const auto& sim = *model_.sim;
   const int frame = frames_++;
   last_field_time_ = sim.time;
   if constexpr (D >= 2) {
     if (model_.fe) {
-      const std::string file = fmt::format("fe_{:04d}.vtu", frame);
-      write_fe_vtu(dir_ + "/" + file, *model_.fe);
+      const std::string file = pieces ? (*pieces)[0] : fmt::format("fe_{:04d}.vtu", frame);
+      if (!pieces) write_fe_vtu(dir_ + "/" + file, *model_.fe);
       pvd_.add(sim.time, file, 1);
     }
   }
   write_rigid_bodies(frame);
   if (!sim.sph) return;
-  const auto& sph = *sim.sph;
-  const auto& p = sph.p;
-  const size_t n = p.n_real;
-  std::vector<std::array<double, 3>> pts(n);
-  std::vector<double> vel(3 * n, 0.0), disp(3 * n, 0.0), stress(6 * n), rho(n), pr(n), ie(n), h(n), c(n), mass(n);
-  std::vector<int32_t> mat(n), body(n), id(n);
-  std::vector<uint8_t> status(n);
-  for (size_t i = 0; i < n; ++i) {
-    pts[i] = {0.0, 0.0, 0.0};
-    for (int k = 0; k < D; ++k) {
-      pts[i][k] = p.x[i][k];
-      vel[3 * i + k] = p.v[i][k];
-      if (p.id[i] < x0_by_id_.size()) disp[3 * i + k] = p.x[i][k] - x0_by_id_[p.id[i]][k];
-    }
-    mass[i] = p.m[i];
-    for (int k = 0; k < 6; ++k) stress[6 * i + k] = p.pt.s[i][k] - (k < 3 ? p.pt.p[i] : 0.0);
-    rho[i] = p.pt.rho[i]; pr[i] = p.pt.p[i]; ie[i] = p.pt.e[i]; h[i] = p.h[i]; c[i] = p.pt.c[i];
-    mat[i] = p.material[i]; body[i] = p.body[i]; id[i] = static_cast<int32_t>(p.id[i]);
-    status[i] = p.pt.status[i];
+  if (pieces) {
+    pvd_.add(sim.time, (*pieces)[1], 0);
+    return;
   }
-  std::vector<vtk::DataArray> arrays{
-      {"velocity", 3, vel}, {"density", 1, rho}, {"pressure", 1, pr}, {"internal_energy", 1, ie},
-      {"smoothing_length", 1, h}, {"sound_speed", 1, c}, {"stress", 6, stress}, {"material_id", 1, mat},
-      {"body_id", 1, body}, {"particle_id", 1, id}, {"status", 1, status},
-      {"mass", 1, mass}, {"displacement", 3, disp}};
-  std::set<std::string> fields;
-  for (const auto& m : sph.materials())
-    for (const auto& f : m->state_fields()) fields.insert(f);
-  for (const auto& f : fields) {
-    const auto* arr = p.pt.scalar_field(f);
-    if (!arr) continue;
-    arrays.push_back({f, 1, std::vector<double>(arr->begin(), arr->begin() + n)});
-  }
+  std::vector<std::array<double, 3>> pts;
+  std::vector<vtk::DataArray> arrays;
+  particle_frame(*sim.sph, 0, sim.sph->p.n_real, x0_by_id_, pts, arrays);
   const std::string file = fmt::format("particles_{:04d}.vtp", frame);
   vtk::write_vtp(dir_ + "/" + file, pts, arrays);
   pvd_.add(sim.time, file, 0);
@@ -397,7 +375,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   j["end_time_s"] = sim.time;
   j["wall_time_s"] = wall_s;
   // MPI ranks of the run (1 without); the figures below are of the whole model.
-  j["ranks"] = sim.sph && sim.sph->comm() ? sim.sph->comm()->size() : 1;
+  j["ranks"] = Comm::world().size();
   j["particles"] = sim.sph ? sim.sph->p.n_real : 0;
   const EnergyReport e = sim.energy();
   j["energy"] = {{"initial_J", sim.initial_energy()}, {"kinetic_J", e.kinetic},  {"internal_J", e.internal},

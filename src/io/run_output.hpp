@@ -6,6 +6,7 @@
 // flushed row by row and cut back to their last whole row when a write fails. So a run killed
 // or out of disk mid-write leaves every earlier file readable; a failed write throws
 // OutputError (core/error.hpp) naming the file and the reason.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -51,8 +52,15 @@ class RunOutput {
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
-  /// Field output (particles) at the current time.
-  void write_fields();
+  /// Field output (particles, FE, rigid bodies) at the current time. `pieces`: a distributed
+  /// run's frame already written a piece per rank, the names of its indexes {FE, particles}.
+  void write_fields(const std::array<std::string, 2>* pieces = nullptr);
+  /// The frames written so far (the next frame's number).
+  int frames() const { return frames_; }
+  /// Whether the fields of the current time are written already.
+  bool fields_current() const { return model_.sim->time == last_field_time_; }
+  /// The particles' start positions by id (displacement output).
+  const std::vector<Vec<D>>& x0_by_id() const { return x0_by_id_; }
   /// One .vtu per rigid body (parts 2, 3, ...), called by write_fields.
   void write_rigid_bodies(int frame);
   /// glstat and gauge rows at the current time; gauge peaks are tracked here.

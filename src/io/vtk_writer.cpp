@@ -233,6 +233,29 @@ void points_section(VtkFileBuilder& b, const std::vector<std::array<double, 3>>&
 
 }  // namespace
 
+void write_parallel_index(const std::string& path, bool unstructured, const std::vector<DataArray>& point_data,
+                          const std::vector<DataArray>& cell_data, const std::vector<std::string>& pieces) {
+  const char* type = unstructured ? "PUnstructuredGrid" : "PPolyData";
+  std::string xml = VtkFileBuilder::file_header(type);
+  xml += std::string("  <") + type + " GhostLevel=\"0\">\n";
+  auto section = [&](const char* tag, const std::vector<DataArray>& arrays) {
+    if (arrays.empty()) return;
+    xml += std::string("    <") + tag + ">\n";
+    for (const auto& a : arrays)
+      xml += std::string("      <PDataArray type=\"") + a.vtk_type() + "\" Name=\"" + xml_escape(a.name) +
+             "\" NumberOfComponents=\"" + std::to_string(a.components) + "\"/>\n";
+    xml += std::string("    </") + tag + ">\n";
+  };
+  section("PPointData", point_data);
+  section("PCellData", cell_data);
+  xml += "    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (const auto& piece : pieces) xml += "    <Piece Source=\"" + xml_escape(piece) + "\"/>\n";
+  xml += std::string("  </") + type + ">\n</VTKFile>\n";
+  write_file_atomically(path, [&](std::FILE* f) {
+    if (std::fwrite(xml.data(), 1, xml.size(), f) != xml.size()) io_failure("write failed");
+  });
+}
+
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");

@@ -76,6 +76,13 @@ void write_vtu(const std::string& path, const std::vector<std::array<double, 3>>
                const std::vector<uint8_t>& cell_types, const std::vector<DataArray>& point_data,
                const std::vector<DataArray>& cell_data, Encoding encoding = Encoding::Binary);
 
+/// The index of a distributed run's frame (.pvtp for particles, .pvtu for FE meshes): the arrays
+/// every piece holds (names, types and components of `point_data` and `cell_data`; their values
+/// are not read) and the pieces' file names, relative to the index. ParaView opens it as one
+/// dataset. `unstructured`: a PUnstructuredGrid of .vtu pieces, else a PPolyData of .vtp.
+void write_parallel_index(const std::string& path, bool unstructured, const std::vector<DataArray>& point_data,
+                          const std::vector<DataArray>& cell_data, const std::vector<std::string>& pieces);
+
 /// Writes a file atomically: `write` fills `path + ".tmp"` (an open binary FILE*), which is
 /// then flushed, fsync'ed, closed and renamed onto `path`. On any failure the .tmp file is
 /// removed and OutputError (a std::runtime_error) names the path and the reason. Shared by the VTK, PVD and other writers.

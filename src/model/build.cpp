@@ -55,6 +55,7 @@ RunControls read_run(const Params& r) {
   // half-step lag of the boundary work on a near-zero energy, -6.7 % at cycle 1, 0.25 % at the end.
   c.energy_limit = r.number_in("energy_error_limit", 0.05, 0.0, kInf);
   c.energy_reference_cycle = r.integer("energy_reference_cycle", 10, 0, std::numeric_limits<int>::max());
+  c.output_per_rank = r.choice("output_pieces", "one", {"one", "per_rank"}) == "per_rank";
   c.dt_floor_action = r.choice("min_time_step_action", "stop", {"stop", "erode"}) == "erode"
                           ? RunControls::DtFloorAction::Erode
                           : RunControls::DtFloorAction::Stop;

@@ -76,6 +76,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "below min_time_step: stop the run, or erode the point that controls the step"},
       {"run", "output_interval", "number", "s", "(end_time / 10)", ">= 0",
        "time between field outputs (0: every cycle)"},
+      {"run", "output_pieces", "choice", "", "one", "one | per_rank",
+       "a distributed run's frames: one file each, written by rank 0 (the same bytes as one rank's), or a piece per rank and a .pvtp/.pvtu index"},
       {"run", "time_step_growth", "number", "-", "1.1", "[1, 10]",
        "largest ratio of a time step to the previous one"},
       {"run", "title", "string", "", "\"\"", "",

@@ -34,6 +34,8 @@ class Comm {
   uint64_t sum(uint64_t x) const;
   /// The exact sums of all ranks merged in place (exact: the order does not matter).
   void sum(ExactSum& s) const;
+  /// The same for several sums at once (one message).
+  void sum(std::vector<ExactSum>& s) const;
   /// Smallest value over the ranks and the lowest rank that holds it.
   struct MinLoc {
     double value;

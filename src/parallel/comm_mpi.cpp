@@ -75,6 +75,23 @@ void Comm::sum(ExactSum& s) const {
   check(MPI_Allreduce(&sp, &spo, 1, MPI_UINT8_T, MPI_BOR, MPI_COMM_WORLD), "exact sum flags");
   s.special_ = spo;
 }
+void Comm::sum(std::vector<ExactSum>& s) const {
+  if (size_ < 2 || s.empty()) return;
+  const size_t n = s.size(), L = ExactSum::kLimbs;
+  std::vector<int64_t> in(n * L), out(n * L);
+  std::vector<uint8_t> sp(n), spo(n);
+  for (size_t k = 0; k < n; ++k) {
+    s[k].normalize();
+    std::memcpy(in.data() + k * L, s[k].limb.data(), L * sizeof(int64_t));
+    sp[k] = s[k].special_;
+  }
+  check(MPI_Allreduce(in.data(), out.data(), static_cast<int>(n * L), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "exact sums");
+  check(MPI_Allreduce(sp.data(), spo.data(), static_cast<int>(n), MPI_UINT8_T, MPI_BOR, MPI_COMM_WORLD), "exact sum flags");
+  for (size_t k = 0; k < n; ++k) {
+    std::memcpy(s[k].limb.data(), out.data() + k * L, L * sizeof(int64_t));
+    s[k].special_ = spo[k];
+  }
+}
 Comm::MinLoc Comm::min_loc(double x) const {
   struct {
     double v;

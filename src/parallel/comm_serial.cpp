@@ -17,6 +17,7 @@ double Comm::max(double x) const { return x; }
 bool Comm::any(bool b) const { return b; }
 uint64_t Comm::sum(uint64_t x) const { return x; }
 void Comm::sum(ExactSum&) const {}
+void Comm::sum(std::vector<ExactSum>&) const {}
 Comm::MinLoc Comm::min_loc(double x) const { return {x, 0}; }
 std::vector<std::vector<uint8_t>> Comm::allgather(const std::vector<uint8_t>& mine) const { return {mine}; }
 void Comm::alltoall(const std::vector<std::vector<uint8_t>>& send, std::vector<std::vector<uint8_t>>& recv) const {

@@ -25,6 +25,7 @@ struct RunControls {
   std::string title;
   double end_time = 0.0;         // s
   double output_interval = 0.0;  // s between field outputs (0: start and end only)
+  bool output_per_rank = false;  // distributed: every rank writes its piece of a frame (.pvtp/.pvtu index)
   double history_interval = 0.0; // s between glstat/gauge rows
   double cfl = 0.3;
   double dt_initial = 0.0;       // s; 0 = from the stable step

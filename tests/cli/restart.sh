@@ -124,9 +124,9 @@ open(sys.argv[2], "wb").write(b)
 PY
 refuse "$scen" "$tmp/bad_index.bcp" "checkpoint refused: neighbour index out of range" "well-formed checkpoint with an index past the particles"
 
-# Older formats: versions 3 (no SPH rank split) and 2 (also a hash of the file's bytes) are
-# refused for a restart with a pointer to start_from; version 1 is refused outright.
-for v in 3 2 1; do
+# Older formats: versions 4 (no rank count), 3 (no SPH rank split) and 2 (also a hash of the
+# file's bytes) are refused for a restart with a pointer to start_from; version 1 is refused outright.
+for v in 4 3 2 1; do
   python3 - "$ck" "$tmp/v$v.bcp" $v <<'PY'
 import struct, sys
 b = bytearray(open(sys.argv[1], "rb").read())
@@ -138,9 +138,10 @@ struct.pack_into("<Q", b, 40 + n, h)
 open(sys.argv[2], "wb").write(b)
 PY
 done
+refuse "$scen" "$tmp/v4.bcp" "format version 4, written by an earlier bastion" "version-4 checkpoint for a restart"
 refuse "$scen" "$tmp/v3.bcp" "format version 3, written by an earlier bastion" "version-3 checkpoint for a restart"
 refuse "$scen" "$tmp/v2.bcp" "format version 2, whose scenario identity was the file's bytes" "version-2 checkpoint for a restart"
-refuse "$scen" "$tmp/v1.bcp" "format version 1, this bastion reads versions 2 to 4" "version-1 checkpoint"
+refuse "$scen" "$tmp/v1.bcp" "format version 1, this bastion reads versions 2 to 5" "version-1 checkpoint"
 
 # The scenario's values are its identity, not its bytes: a comment added restarts, bit for bit.
 { echo "# a comment added after the run"; cat "$scen"; } > "$tmp/commented.toml"

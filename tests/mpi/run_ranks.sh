@@ -4,8 +4,14 @@
 # for the wall time, the speed and the rank count), for the quarter models of tests/data/mpi
 # (2D, 3D, a TNT charge with programmed burn, gravity and gauges at the corner of the two
 # planes) at 2 and 3 ranks, and examples/sod.toml (1D, gauges), geostatic.toml (gravity) and
-# the rigid bodies in contact with SPH of rigid-impact, ogive-impact and forrestal-penetration.
-# A checkpoint is a file per rank: a run stopped at a cycle limit and restarted at 2 ranks ends
+# the rigid bodies in contact with SPH of rigid-impact, ogive-impact and forrestal-penetration;
+# FE bodies (their elements split among the ranks): an eroding FE slab struck by SPH through
+# the contact (tests/data/mpi/fe-contact.toml), the quad column, the hex cantilever, the
+# co-noded rebar block, the axisymmetric cylinder, and the SPH-FE ties of tied-wave,
+# tied-wave-bimaterial, charge-in-soil (a TNT charge in geostatic soil, SPH tied to FE, to
+# 0.3 ms) and the small culvert of tests/data/restart (the culvert measures).
+# A frame may be written a piece per rank (output_pieces = "per_rank"): VTK's parallel readers
+# read the one-rank values back (tests/mpi/pieces_check.py). A checkpoint is a file per rank: a run stopped at a cycle limit and restarted at 2 ranks ends
 # with the same bytes as the run straight through, checkpoints included; a restart on another rank count, or from files of two cycles,
 # is refused and leaves the folder as it was. What is not distributed yet is refused before
 # anything is written; a stop (the energy limit) and SIGTERM end every rank at one cycle, with
@@ -23,18 +29,22 @@ same_run() {  # same_run REF OTHER: every output file but listing and checkpoint
   for f in $(cd "$1" && ls | grep -v '^listing.txt$\|^checkpoint.*bcp$\|^summary.json$'); do
     cmp -s "$1/$f" "$2/$f" || { bad "$2/$f differs from $1/$f"; ok=0; }
   done
-  diff <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"ranks"' "$1/summary.json") \
-       <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"ranks"' "$2/summary.json") > /dev/null ||
+  diff <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"element_steps_per_second"\|"ranks"' "$1/summary.json") \
+       <(grep -v '"wall_time_s"\|"particle_steps_per_second"\|"element_steps_per_second"\|"ranks"' "$2/summary.json") > /dev/null ||
     { bad "$2/summary.json differs from $1's"; ok=0; }
   [ $ok = 1 ] && echo "ok   $2: $(ls "$2" | wc -l) files, the same as one rank's"
 }
 # case:ranks[:--set value]; geostatic (gravity on a column at rest) is cut to 0.02 s; the rigid
 # ogive (2D) and the Forrestal quarter (3D, symmetry planes, a gauge) to their first contact.
 for case in quarter-blast-2d:2,3 quarter-blast-3d:2,3 charge-2d:2,3 sod:2 geostatic:2:run.end_time=0.02 \
-    rigid-impact:2 ogive-impact:2,3:run.end_time=1e-4 forrestal-penetration:2:run.end_time=1.5e-4 two-particles:3; do
+    rigid-impact:2 ogive-impact:2,3:run.end_time=1e-4 forrestal-penetration:2:run.end_time=1.5e-4 two-particles:3 \
+    fe-contact:2,3 fe-column-wave:2,3 cantilever-3d:2:run.end_time=5e-3 rc-block-tension:3 \
+    thick-cylinder-axisymmetric:2 tied-wave:2,3 tied-wave-bimaterial:2 charge-in-soil:2:run.end_time=3e-4 \
+    culvert:2,3; do
   name=${case%%:*}; rest=${case#*:}; counts=${rest%%:*}
   sets=(); [ "$rest" != "$counts" ] && sets=(--set "${rest#*:}")
   scen="$src/tests/data/mpi/$name.toml"; [ -e "$scen" ] || scen="$src/examples/$name.toml"
+  [ -e "$scen" ] || scen="$src/tests/data/restart/$name.toml"
   OMP_NUM_THREADS=1 "$bin" run "$scen" --out "$tmp/$name-1" --quiet "${sets[@]}" > /dev/null || bad "$name on one rank"
   for n in $(echo "$counts" | tr , ' '); do
     ranks $n "$bin" run "$scen" --out "$tmp/$name-$n" --quiet "${sets[@]}" > "$tmp/$name-$n.log" 2>&1 ||
@@ -43,6 +53,14 @@ for case in quarter-blast-2d:2,3 quarter-blast-3d:2,3 charge-2d:2,3 sod:2 geosta
     same_run "$tmp/$name-1" "$tmp/$name-$n"
   done
 done
+# A piece per rank ([run] output_pieces = "per_rank"): each frame a .pvtp / .pvtu index of the
+# ranks' pieces, read back by VTK's parallel readers, holds the one-rank frame's values exactly.
+for case in quarter-blast-3d:3 fe-contact:3; do
+  name=${case%%:*}; n=${case#*:}
+  ranks $n "$bin" run "$src/tests/data/mpi/$name.toml" --out "$tmp/$name-pieces" --quiet --set run.output_pieces=per_rank \
+    > "$tmp/p.log" 2>&1 || { bad "$name with pieces on $n ranks"; cat "$tmp/p.log"; }
+  /usr/bin/python3 "$src/tests/mpi/pieces_check.py" "$tmp/$name-1" "$tmp/$name-pieces" $n || fail=1
+done
 # A model too small for its ranks runs, and says so.
 grep -q "warning: 900 particles over 3 ranks, 300 a rank" "$tmp/quarter-blast-2d-3/listing.txt" &&
   echo "ok   $(grep -m1 'particles over 3 ranks' "$tmp/quarter-blast-2d-3/listing.txt" | cut -c1-100)" ||
@@ -50,17 +68,20 @@ grep -q "warning: 900 particles over 3 ranks, 300 a rank" "$tmp/quarter-blast-2d
 # Restart at 2 ranks: stopped at cycle 50 (max_cycles, like end_time, is not part of the
 # scenario's identity), then resumed to the end: every file the same bytes as the run straight
 # through, both ranks' checkpoints included.
+restart_at_2() {  # restart_at_2 SCENARIO REF-DIR CYCLES DIR: stop at CYCLES, keep DIR-kept, resume, compare
+  local scen=$1 ref=$2 cycles=$3 dir=$4 ok=1
+  ranks 2 "$bin" run "$scen" --out "$dir" --quiet --set run.max_cycles=$cycles > /dev/null 2>&1 || bad "the run to cycle $cycles"
+  cp -r "$dir" "$dir-kept"
+  ranks 2 "$bin" run "$scen" --out "$dir" --quiet --restart "$dir-kept/checkpoint.bcp" > "$tmp/r.log" 2>&1 ||
+    { bad "restart at 2 ranks of $scen"; cat "$tmp/r.log"; }
+  for f in $(cd "$ref" && ls | grep -v '^listing.txt$\|^summary.json$'); do
+    cmp -s "$ref/$f" "$dir/$f" || { bad "restart at 2 ranks: $dir/$f differs from the run straight through"; ok=0; }
+  done
+  [ -e "$dir/checkpoint.rank1.bcp" ] || { bad "no checkpoint of rank 1 in $dir"; ok=0; }
+  [ $ok = 1 ] && echo "ok   restart at 2 ranks of $(basename "$scen") from cycle $cycles: $(ls "$dir" | wc -l) files the same bytes as the run straight through"
+}
 q2="$src/tests/data/mpi/charge-2d.toml"  # burn, gravity, gauges
-ranks 2 "$bin" run "$q2" --out "$tmp/part" --quiet --set run.max_cycles=50 > /dev/null 2>&1 || bad "the run to cycle 50"
-cp -r "$tmp/part" "$tmp/part-kept"
-ranks 2 "$bin" run "$q2" --out "$tmp/part" --quiet --restart "$tmp/part-kept/checkpoint.bcp" > "$tmp/r.log" 2>&1 ||
-  { bad "restart at 2 ranks"; cat "$tmp/r.log"; }
-ok=1
-for f in $(cd "$tmp/charge-2d-2" && ls | grep -v '^listing.txt$\|^summary.json$'); do
-  cmp -s "$tmp/charge-2d-2/$f" "$tmp/part/$f" || { bad "restart at 2 ranks: $f differs from the run straight through"; ok=0; }
-done
-[ -e "$tmp/part/checkpoint.rank1.bcp" ] || { bad "no checkpoint of rank 1"; ok=0; }
-[ $ok = 1 ] && echo "ok   restart at 2 ranks from cycle 50: $(ls "$tmp/part" | wc -l) files the same bytes as the run straight through"
+restart_at_2 "$q2" "$tmp/charge-2d-2" 50 "$tmp/part"
 # Refused, exit 2, the folder as it was: another rank count (3, and 1), a one-rank checkpoint,
 # and a set of files of two cycles (rank 1's from a run stopped at cycle 60).
 ranks 2 "$bin" run "$q2" --out "$tmp/part60" --quiet --set run.max_cycles=60 > /dev/null 2>&1 || bad "the run to cycle 60"
@@ -89,9 +110,18 @@ rc=$?
 if [ $rc -eq 2 ] && grep -q "one of the 2 files of a distributed run" "$tmp/r.log"; then
   echo "ok   start_from a 2-rank checkpoint refused: exit 2"
 else bad "start_from a 2-rank checkpoint: exit $rc, $(head -2 "$tmp/r.log")"; fi
+# An FE model's checkpoint at 2 ranks: restarted there, the same bytes as straight through;
+# on one rank, refused (each rank's file holds its own elements' state).
+fe="$src/examples/fe-column-wave.toml"
+restart_at_2 "$fe" "$tmp/fe-column-wave-2" 40 "$tmp/fe-part"
+OMP_NUM_THREADS=1 "$bin" run "$fe" --out "$tmp/fe-part-kept" --quiet --restart "$tmp/fe-part-kept/checkpoint.bcp" > "$tmp/r.log" 2>&1
+rc=$?
+if [ $rc -eq 2 ] && grep -q "written by rank 0 of a run on 2 MPI rank(s), read by rank 0 of 1" "$tmp/r.log"; then
+  echo "ok   FE 2-rank checkpoint on 1 rank refused: exit 2"
+else bad "FE 2-rank checkpoint on 1 rank: exit $rc, $(grep -m2 error "$tmp/r.log")"; fi
 # Not distributed yet: refused (exit 2) with the key named, nothing written.
-for ex in tied-wave charge-in-soil fe-column-wave; do
-  ranks 2 "$bin" run "$src/examples/$ex.toml" --out "$tmp/refused-$ex" --quiet > "$tmp/r.log" 2>&1
+for ex in quarter-blast-2d; do
+  ranks 2 "$bin" run "$src/tests/data/mpi/$ex.toml" --out "$tmp/refused-$ex" --quiet --set run.min_time_step_action=erode > "$tmp/r.log" 2>&1
   rc=$?
   if [ $rc -ne 0 ] && grep -q "in a distributed run are not available yet" "$tmp/r.log" && [ ! -e "$tmp/refused-$ex" ]; then
     echo "ok   $ex refused: $(grep -m1 'not available yet' "$tmp/r.log" | cut -c1-110)"
