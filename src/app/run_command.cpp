@@ -197,6 +197,8 @@ int run_dim(const Params& root, const RunArgs& args) {
     if (lead) out_file->visit_state(w);
     write_checkpoint(rank_checkpoint_path(path, comm.rank()), D, hash, w.payload());
   };
+  StepTimes times;  // the listing's split of the steps' wall time by phase
+  sim.phase_times = &times;
   install_stop_signals();
   // A stop (energy limit, time-step floor, NaN or negative volume: solver/simulation.hpp)
   // writes the failed state first; a checkpoint writer would hook in here too.
@@ -306,6 +308,19 @@ int run_dim(const Params& root, const RunArgs& args) {
       progress.update(sim.time, sim.dt, sim.cycle, err);
     }
     progress.finish();
+    {  // where the wall time of the steps went, per rank (the split by phase: a slow rank shows)
+      std::vector<uint8_t> mine(sizeof times);
+      std::memcpy(mine.data(), &times, sizeof times);
+      const auto all = comm.allgather(mine);
+      for (size_t r = 0; r < all.size(); ++r) {
+        StepTimes t;
+        std::memcpy(&t, all[r].data(), sizeof t);
+        listing.file_only(fmt::format("{}steps {:.2f} s: neighbours and halo {:.2f}, rates {:.2f}, materials {:.2f}, "
+                                      "forces {:.2f}, interactions {:.2f}, kicks and drift {:.2f}, step size and checks {:.2f}",
+                                      dist ? fmt::format("rank {}: ", r) : "", t.total(), t.prepare, t.rates,
+                                      t.materials, t.forces, t.interactions, t.kick_drift, t.finish));
+      }
+    }
     if (dist && sim.sph) {  // each rank's share at the end (docs/validation.md, Distributed runs)
       const auto st = sim.sph->domain_stats();
       std::vector<uint8_t> mine(sizeof st);

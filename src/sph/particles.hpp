@@ -4,6 +4,7 @@
 // Masses are per unit length in planar 2D (kg/m), per unit area in 1D (kg/m^2) and the full
 // ring mass in 2D axisymmetric (kg).
 #include <cstdint>
+#include <algorithm>
 #include <vector>
 
 #include "core/tensor.hpp"
@@ -56,6 +57,14 @@ struct Particles {
     f(L); f(Binv); f(mu_max); f(de_visc); f(visc_q); f(divv_prev); f(id); f(material); f(body);
     f(order_key);
     pt.for_each_array(f);
+  }
+
+  /// Keep the real particles [b, e) only, moved to the front in place (drops the rest and the
+  /// ghosts): what permute with the rows b..e-1 gives, without copying the store.
+  void keep_range(size_t b, size_t e) {
+    if (b > 0) for_each_array([b, e](auto& vec) { std::copy(vec.begin() + b, vec.begin() + e, vec.begin()); });
+    n_real = e - b;
+    resize(n_real);
   }
 
   /// Reorder real particles (drops ghosts): new[k] = old[perm[k]].

@@ -122,9 +122,7 @@ void SphSystem<D>::drop_halo() {
     p.resize(p.n_real);
     return;
   }
-  std::vector<uint32_t> rows(own1_ - own0_);
-  std::iota(rows.begin(), rows.end(), static_cast<uint32_t>(own0_));
-  keep_rows(p, rows);
+  p.keep_range(own0_, own1_);  // in place: a rebuild copies no store (its arrays keep their capacity)
   own0_ = 0;
   own1_ = p.n_real;
   halo_ready_ = false;
@@ -310,22 +308,19 @@ void SphSystem<D>::build_halo() {
     halo_start_[q] = total;
     total += halo_count_[q];
   }
-  Particles<D> next;
-  next.resize(total);
-  next.n_real = total;
+  // In place (the arrays keep their capacity from rebuild to rebuild, so no fresh pages): the
+  // owned block moves up to its start, the halo blocks are copied in around it.
+  p.resize(total);
+  p.n_real = total;
+  const size_t at = halo_start_[me];
+  if (at > 0) p.for_each_array([&](auto& v) { std::copy_backward(v.begin(), v.begin() + n, v.begin() + at + n); });
+  std::fill(p.ghost_source.begin(), p.ghost_source.end(), 0u);  // ghosts' fields: none are ghosts yet
+  std::fill(p.ghost_flip.begin(), p.ghost_flip.end(), uint8_t{0});
+  std::fill(p.ghost_noslip.begin(), p.ghost_noslip.end(), uint8_t{0});
   for (int q = 0; q < P; ++q) {
     size_t pos = 0;
-    if (q == me) {
-      std::vector<uint32_t> rows(n);
-      std::iota(rows.begin(), rows.end(), 0u);
-      std::vector<uint8_t> own;
-      pack_rows(p, rows.data(), n, own);
-      unpack_rows(own, pos, next, halo_start_[q]);
-    } else {
-      unpack_rows(recv[q], pos, next, halo_start_[q]);
-    }
+    if (q != me) unpack_rows(recv[q], pos, p, halo_start_[q]);
   }
-  p = std::move(next);
   own0_ = halo_start_[me];
   own1_ = own0_ + n;
   for (auto& rows : halo_send_)
