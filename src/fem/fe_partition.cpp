@@ -146,7 +146,8 @@ FeBody<D>::AllElements::AllElements(FeBody& b, int root) : b_(b) {
       if (q == root) continue;
       const uint8_t* in = all[q].data();
       for (auto& blk : b.blocks) {
-        const auto [lo, hi] = stretch(blk.size(), q, comm.size());
+        const auto range = stretch(blk.size(), q, comm.size());
+        const size_t lo = range.first, hi = range.second;  // (clang 14: no lambda capture of a binding)
         auto one = [&](auto& v) {
           const size_t w = blk.size() ? v.size() / blk.size() : 0;
           in = take(in, v.data() + lo * w, (hi - lo) * w);
