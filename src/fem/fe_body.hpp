@@ -201,7 +201,7 @@ class FeBody final : public Body<D> {
   /// the others' on its copy. Collective.
   void share_erosions(std::vector<std::pair<size_t, size_t>>& newly);
   /// A stop one rank found (bad elements): every rank throws the message of the rank with the
-  /// worst element, so all stop together naming it. `mine`: this rank's error, if any. Collective.
+  /// worst element, so all stop together naming it. `raise` throws this rank's error. Collective.
   void agree_on_bad(const BadPoints& bad, const std::function<void()>& raise) const;
   /// Sums over the elements: exact, so the same bits for any split (local in an AllElements view).
   bool sums_local() const { return !distributed() || all_view_; }
@@ -229,7 +229,6 @@ class FeBody final : public Body<D> {
   const Comm* comm_ = nullptr;
   std::vector<std::pair<size_t, size_t>> own_;  // per block: this rank's [begin, end)
   bool all_view_ = false;
-  std::vector<std::vector<uint8_t>> recv_;      // share_element_forces' buffers, kept
 };
 
 }  // namespace bastion

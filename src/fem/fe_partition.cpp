@@ -25,6 +25,15 @@ const uint8_t* take(const uint8_t* in, T* p, size_t n) {
   return in + n * sizeof(T);
 }
 
+/// f(array, values per element) for every per-element array of a block that output reads
+/// (the material state, L, volume, length, bulk viscosity, stored hourglass forces, axial force).
+template <class F>
+void for_each_element_array(FeBlock& blk, F&& f) {
+  auto one = [&](auto& v) { f(v, blk.size() ? v.size() / blk.size() : 0); };
+  blk.pt.for_each_array(one);
+  one(blk.L); one(blk.vol); one(blk.length); one(blk.q); one(blk.hg); one(blk.axial);
+}
+
 /// Rank q's stretch of n elements among R ranks.
 std::pair<size_t, size_t> stretch(size_t n, int q, int R) {
   return {n * static_cast<size_t>(q) / static_cast<size_t>(R), n * static_cast<size_t>(q + 1) / static_cast<size_t>(R)};
@@ -131,15 +140,10 @@ FeBody<D>::AllElements::AllElements(FeBody& b, int root) : b_(b) {
   // elements are never read by its own updates, so they are simply overwritten).
   const Comm& comm = *b.comm_;
   std::vector<uint8_t> mine;
-  auto pack = [&](FeBlock& blk, size_t lo, size_t hi) {
-    auto one = [&](auto& v) {
-      const size_t w = blk.size() ? v.size() / blk.size() : 0;  // values per element (hg: its stride)
-      put(mine, v.data() + lo * w, (hi - lo) * w);
-    };
-    blk.pt.for_each_array(one);
-    one(blk.L); one(blk.vol); one(blk.length); one(blk.q); one(blk.hg); one(blk.axial);
-  };
-  for (size_t bi = 0; bi < b.blocks.size(); ++bi) pack(b.blocks[bi], b.own_begin(bi), b.own_end(bi));
+  for (size_t bi = 0; bi < b.blocks.size(); ++bi) {
+    const size_t lo = b.own_begin(bi), hi = b.own_end(bi);
+    for_each_element_array(b.blocks[bi], [&](auto& v, size_t w) { put(mine, v.data() + lo * w, (hi - lo) * w); });
+  }
   const auto all = comm.allgather(mine);  // every rank's stretch, on every rank (gather: root only)
   if (comm.rank() == root) {
     for (int q = 0; q < comm.size(); ++q) {
@@ -148,12 +152,7 @@ FeBody<D>::AllElements::AllElements(FeBody& b, int root) : b_(b) {
       for (auto& blk : b.blocks) {
         const auto range = stretch(blk.size(), q, comm.size());
         const size_t lo = range.first, hi = range.second;  // (clang 14: no lambda capture of a binding)
-        auto one = [&](auto& v) {
-          const size_t w = blk.size() ? v.size() / blk.size() : 0;
-          in = take(in, v.data() + lo * w, (hi - lo) * w);
-        };
-        blk.pt.for_each_array(one);
-        one(blk.L); one(blk.vol); one(blk.length); one(blk.q); one(blk.hg); one(blk.axial);
+        for_each_element_array(blk, [&](auto& v, size_t w) { in = take(in, v.data() + lo * w, (hi - lo) * w); });
       }
     }
     b.all_view_ = true;
