@@ -330,7 +330,7 @@ int run_dim(const Params& root, const RunArgs& args) {
         typename SphSystem<D>::DomainStats q;
         std::memcpy(&q, all[r].data(), sizeof q);
         listing.line(fmt::format("rank {}: {} particles owned, {} halo copies ({:.3f} of owned), {} mirror ghosts, "
-                                 "{:.3g} MB sent per halo refresh (2 a step)",
+                                 "{:.3g} MB sent per step (2 halo refreshes)",
                                  r, q.owned, q.halo, q.owned ? double(q.halo) / double(q.owned) : 0.0, q.ghosts,
                                  q.bytes_sent / 1e6));
       }

@@ -28,6 +28,11 @@ struct PointArrays {
     f(rho); f(e); f(p); f(c); f(eps_p); f(eps_p_rate); f(damage); f(alpha);
     f(temperature); f(burn); f(strain_rate); f(eff_strain); f(extra0); f(extra1); f(s); f(status);
   }
+  /// The arrays an SPH partner's forces read: density, pressure, sound speed, deviator, status.
+  template <class F>
+  void for_each_stress_array(F&& f) {
+    f(rho); f(p); f(c); f(s); f(status);
+  }
   /// Output field by name ("plastic_strain", "damage", "distension", "temperature",
   /// "burn_fraction", "strain_rate", "plastic_strain_rate", "effective_strain"), or nullptr.
   const std::vector<double>* scalar_field(const std::string& name) const;

@@ -13,6 +13,18 @@
 
 namespace bastion {
 
+/// What one halo refresh moves between ranks (sph/sph_domain.cpp). The halo's other arrays
+/// are left as they are: no pair sum, ghost refresh or interaction reads them on a halo copy,
+/// and every rebuild of the halo sends whole records. Any change of what the steps read of a
+/// partner must be reflected here; the distributed-runs test compares every output byte.
+enum class HaloFields {
+  All,     // the whole record (migration, halo build, gathers)
+  Motion,  // after the drift: what the kick, drift, forces and interactions changed, and the
+           // material state (interactions may erode, burn or heat a particle)
+  Stress,  // after the material update: what the forces, the artificial stress and the ghost
+           // refresh read that the rates and the material update changed
+};
+
 template <int D>
 struct Particles {
   size_t n_real = 0;
@@ -57,6 +69,19 @@ struct Particles {
     f(L); f(Binv); f(mu_max); f(de_visc); f(visc_q); f(divv_prev); f(id); f(material); f(body);
     f(order_key);
     pt.for_each_array(f);
+  }
+
+  using Fields = HaloFields;
+  template <class F>
+  void for_each_array(Fields which, F&& f) {
+    switch (which) {
+      case Fields::All: for_each_array(f); return;
+      case Fields::Motion: f(x); f(v); f(a); f(m); f(h); pt.for_each_array(f); return;
+      case Fields::Stress:
+        f(eta_w); f(h_next); f(Binv); f(visc_q);
+        pt.for_each_stress_array(f);
+        return;
+    }
   }
 
   /// Keep the real particles [b, e) only, moved to the front in place (drops the rest and the

@@ -26,24 +26,27 @@ namespace bastion {
 
 namespace {
 
-/// Bytes of one particle's record (every array's element).
+using Fields = HaloFields;
+
+/// Bytes of one particle's record (the element of every array of `which`).
 template <int D>
-size_t record_bytes(const Particles<D>& pc) {
+size_t record_bytes(const Particles<D>& pc, Fields which = Fields::All) {
   size_t b = 0;
-  const_cast<Particles<D>&>(pc).for_each_array([&b](auto& v) { b += sizeof(v[0]); });
+  const_cast<Particles<D>&>(pc).for_each_array(which, [&b](auto& v) { b += sizeof(v[0]); });
   return b;
 }
 
-/// Append rows of every per-particle array (count first) to out: one resize, then copies.
+/// Append rows of the per-particle arrays of `which` (count first) to out: one resize, then copies.
 template <int D>
-void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::vector<uint8_t>& out) {
+void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::vector<uint8_t>& out,
+               Fields which = Fields::All) {
   auto& p = const_cast<Particles<D>&>(pc);  // for_each_array is shared with writers; nothing is changed here
   const uint64_t n = count;
   size_t at = out.size();
-  out.resize(at + sizeof n + count * record_bytes(pc));
+  out.resize(at + sizeof n + count * record_bytes(pc, which));
   std::memcpy(out.data() + at, &n, sizeof n);
   at += sizeof n;
-  p.for_each_array([&](auto& v) {
+  p.for_each_array(which, [&](auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
     uint8_t* dst = out.data() + at;
     for (size_t k = 0; k < count; ++k) std::memcpy(dst + k * sizeof(T), &v[rows[k]], sizeof(T));
@@ -52,13 +55,14 @@ void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::
 }
 
 /// Rows packed by pack_rows at in[pos] into p's slots [at, at + count); returns the count and
-/// advances pos. p must already hold at + count particles.
+/// advances pos. p must already hold at + count particles; `which` as it was packed.
 template <int D>
-size_t unpack_rows(const std::vector<uint8_t>& in, size_t& pos, Particles<D>& p, size_t at) {
+size_t unpack_rows(const std::vector<uint8_t>& in, size_t& pos, Particles<D>& p, size_t at,
+                   Fields which = Fields::All) {
   uint64_t n = 0;
   std::memcpy(&n, in.data() + pos, sizeof n);
   pos += sizeof n;
-  p.for_each_array([&](auto& v) {
+  p.for_each_array(which, [&](auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
     if (n) std::memcpy(static_cast<void*>(&v[at]), in.data() + pos, n * sizeof(T));
     pos += n * sizeof(T);
@@ -329,7 +333,7 @@ void SphSystem<D>::build_halo() {
 }
 
 template <int D>
-void SphSystem<D>::exchange_halo() {
+void SphSystem<D>::exchange_halo(Fields which) {
   if (!halo_ready_) return;
   const int P = comm_->size(), me = comm_->rank();
   auto& send = xsend_;
@@ -337,7 +341,7 @@ void SphSystem<D>::exchange_halo() {
   send.resize(P);
   for (int q = 0; q < P; ++q) {
     send[q].clear();  // the capacity stays: no fresh pages each step
-    pack_rows(p, halo_send_[q].data(), halo_send_[q].size(), send[q]);
+    pack_rows(p, halo_send_[q].data(), halo_send_[q].size(), send[q], which);
   }
   comm_->alltoall(send, recv);
   for (int q = 0; q < P; ++q) {
@@ -346,7 +350,7 @@ void SphSystem<D>::exchange_halo() {
     if (packed_count(recv[q]) != halo_count_[q])
       throw std::logic_error(fmt::format("halo from rank {}: {} particles, {} expected", q, packed_count(recv[q]),
                                          halo_count_[q]));
-    unpack_rows(recv[q], pos, p, halo_start_[q]);
+    unpack_rows(recv[q], pos, p, halo_start_[q], which);
   }
 }
 
@@ -512,8 +516,8 @@ typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const {
   st.owned = own1_ - own0_;
   st.halo = p.n_real - st.owned;
   st.ghosts = p.size() - p.n_real;
-  const size_t record = record_bytes(p);
-  for (const auto& rows : halo_send_) st.bytes_sent += rows.size() * record + sizeof(uint64_t);
+  const size_t record = record_bytes(p, Fields::Motion) + record_bytes(p, Fields::Stress);
+  for (const auto& rows : halo_send_) st.bytes_sent += rows.size() * record + 2 * sizeof(uint64_t);
   return st;
 }
 
@@ -544,7 +548,7 @@ SphSystem<D>::AllParticles::~AllParticles() {
   template void SphSystem<D>::drop_halo();                      \
   template void SphSystem<D>::sort_particles(double);           \
   template void SphSystem<D>::build_halo();                     \
-  template void SphSystem<D>::exchange_halo();                  \
+  template void SphSystem<D>::exchange_halo(Fields);                  \
   template void SphSystem<D>::visit_domain_state(StateVisitor&); \
   template void SphSystem<D>::gather(Particles<D>&, int) const;  \
   template void SphSystem<D>::gather_with_ghosts(Particles<D>&, int) const;  \

@@ -70,7 +70,7 @@ class SphSystem final : public Body<D> {
   size_t own_begin() const { return own0_; }
   size_t own_end() const { return own1_; }
   /// This rank's share: owned particles, halo copies, mirror ghosts, and the bytes it sends in
-  /// one halo refresh (two a step). Serial: every particle owned, no halo.
+  /// the two halo refreshes of a step. Serial: every particle owned, no halo.
   struct DomainStats {
     uint64_t owned = 0, halo = 0, ghosts = 0, bytes_sent = 0;
   };
@@ -168,8 +168,10 @@ class SphSystem final : public Body<D> {
   /// Send every owned particle within reach of another rank's particles to it (after a sort or
   /// a rebuild); the stores become [lower ranks' halo | owned | higher ranks' halo].
   void build_halo();
-  /// The halo's copies refreshed from their owners (every array). Collective.
-  void exchange_halo();
+  /// The halo's copies refreshed from their owners: the arrays of `which` (Particles::Fields
+  /// says which the stage after it reads). Collective.
+  using Fields = HaloFields;
+  void exchange_halo(Fields which);
   /// The split's state in a checkpoint: the rank count and this rank, the owned range, the halo's
   /// layout and send lists, the work per particle. A checkpoint is one rank's file, and a restart
   /// takes the same rank count (the store's layout is the rank's).
