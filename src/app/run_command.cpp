@@ -34,18 +34,14 @@ namespace bastion {
 
 namespace {
 
-/// What a distributed run takes (issue 15: SPH particles, their symmetry planes, deposits,
-/// gravity, rigid bodies, FE bodies (elements split, nodes on every rank), the boundaries on
-/// nodes, contacts, SPH-FE ties, SPH and FE gauges, the crater, culvert, fragment and penetration measures,
-/// per-rank checkpoints and restart); the rest is refused before any output.
+/// A distributed run (issue 15): SPH particles, their symmetry planes, deposits, gravity,
+/// rigid bodies, FE bodies (elements split, nodes on every rank), the boundaries on nodes,
+/// contacts, SPH-FE ties, SPH and FE gauges, the crater, culvert, fragment and penetration
+/// measures, the time-step floor's erosion, per-rank checkpoints and restart, and start_from
+/// (every rank reads the one-rank checkpoint and builds the whole model, then the split is made).
 template <int D>
-void distribute(Model<D>& model, const RunArgs& args) {
+void distribute(Model<D>& model) {
   auto& sim = *model.sim;
-  auto refuse = [&](const std::string& key, const std::string& what) {
-    throw InputError(SourceLoc{args.scenario}, key,
-                     fmt::format("{} in a distributed run are not available yet: run it on one rank", what));
-  };
-  if (!model.start_notes.empty()) refuse("run.start_from", "starts from another run's state");
   // Rigid bodies: every rank steps its own copy, and the contact gives each copy the same node
   // forces in the same order (coupling/contact_potential.cpp). FE bodies: every rank steps
   // every node too, from every element's forces (fem/fe_partition.cpp).
@@ -58,8 +54,6 @@ void distribute(Model<D>& model, const RunArgs& args) {
   // SPH gauges sample rank 0's gathered view, whose mirror ghosts are one rank's
   // (SphSystem::gather_with_ghosts), so they read what they read on one rank; FE gauges and
   // the culvert measures rank 0's gathered elements (FeBody::AllElements).
-  if (sim.run.dt_floor_action == RunControls::DtFloorAction::Erode && sim.sph)
-    refuse("run.min_time_step_action", "erosion of SPH particles at the time-step floor");
   if (sim.sph) sim.sph->set_comm(Comm::world());
   for (const auto& b : sim.other_bodies)
     if (auto* fe = dynamic_cast<FeBody<D>*>(b.get())) fe->set_comm(Comm::world());
@@ -84,7 +78,7 @@ int run_dim(const Params& root, const RunArgs& args) {
   // writes every file, from every rank's particles gathered in the global order.
   const Comm& comm = Comm::world();
   const bool dist = comm.distributed(), lead = comm.rank() == 0;
-  if (dist) distribute(model, args);
+  if (dist) distribute(model);
   // The scenario as run: its values with the --set overrides (io/checkpoint.hpp scenario_hash).
   const uint64_t hash = scenario_hash(root);
   const bool resuming = !args.restart.empty();

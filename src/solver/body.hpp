@@ -75,6 +75,12 @@ class Body {
   /// kinetic and internal energy then booked as eroded; false when this body cannot do that.
   /// Used by the time-step floor's "erode" action (solver/simulation.hpp).
   virtual bool erode_point(std::size_t index, double time) { return false; }
+  /// The time-step floor's erosion of the point that set `limit` (Simulation::compute_dt): true
+  /// when it is eroded. Collective for a body split among ranks: every rank gets the answer,
+  /// though only the rank holding the point may know its index (the others see npos).
+  virtual bool erode_limit(const StepLimit& limit, double time) {
+    return limit.index != StepLimit::npos && erode_point(limit.index, time);
+  }
 };
 
 }  // namespace bastion

@@ -160,8 +160,7 @@ void Simulation<D>::compute_dt() {
       // Erode: the controlling point leaves the calculation (its energy booked as eroded) and
       // the step is found again; points of interactions (contacts) cannot be eroded.
       const bool erode = run.dt_floor_action == RunControls::DtFloorAction::Erode;
-      if (erode && eroded < run.max_erosions_per_cycle && lim.body >= 0 && lim.index != StepLimit::npos &&
-          all[lim.body]->erode_point(lim.index, time)) {
+      if (erode && eroded < run.max_erosions_per_cycle && lim.body >= 0 && all[lim.body]->erode_limit(lim, time)) {
         ++dt_floor_erosions;
         if (on_note)
           on_note(fmt::format("t = {:.6e} s, cycle {}: {} eroded: stable dt {:.4e} s < min_time_step {:.4e} s",

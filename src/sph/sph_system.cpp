@@ -300,6 +300,14 @@ bool SphSystem<D>::erode_point(size_t i, double time) {
   return true;
 }
 
+template <int D>
+bool SphSystem<D>::erode_limit(const StepLimit& limit, double time) {
+  // stable_dt gave the index to the owning rank only; its halo copies learn the erosion (status,
+  // stress, pressure) at the next refresh, as a serial run's partners do at the next step.
+  const bool mine = limit.index != StepLimit::npos && erode_point(limit.index, time);
+  return distributed() ? comm_->any(mine) : mine;
+}
+
 template class SphSystem<1>;
 template class SphSystem<2>;
 template class SphSystem<3>;

@@ -53,6 +53,8 @@ class SphSystem final : public Body<D> {
   /// ([run] start_from): initialize() keeps their material state, h and eta0.
   void set_carried(std::vector<uint8_t> carried) { carried_ = std::move(carried); }
   bool erode_point(size_t i, double time) override;
+  /// Distributed: the owner erodes, and every rank learns that it did.
+  bool erode_limit(const StepLimit& limit, double time) override;
 
   Particles<D> p;
 

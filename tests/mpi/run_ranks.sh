@@ -13,8 +13,8 @@
 # A frame may be written a piece per rank (output_pieces = "per_rank"): VTK's parallel readers
 # read the one-rank values back (tests/mpi/pieces_check.py). A checkpoint is a file per rank: a run stopped at a cycle limit and restarted at 2 ranks ends
 # with the same bytes as the run straight through, checkpoints included; a restart on another rank count, or from files of two cycles,
-# is refused and leaves the folder as it was. What is not distributed yet is refused before
-# anything is written; a stop (the energy limit) and SIGTERM end every rank at one cycle, with
+# is refused and leaves the folder as it was. The time-step floor's erosion and start_from
+# give one rank's bytes too; a stop (the energy limit) and SIGTERM end every rank at one cycle, with
 # the last output written and the reason in the summary.
 set -u
 bin=$(realpath "$1"); src=$(realpath "$2"); mpirun=$3
@@ -119,21 +119,60 @@ rc=$?
 if [ $rc -eq 2 ] && grep -q "written by rank 0 of a run on 2 MPI rank(s), read by rank 0 of 1" "$tmp/r.log"; then
   echo "ok   FE 2-rank checkpoint on 1 rank refused: exit 2"
 else bad "FE 2-rank checkpoint on 1 rank: exit $rc, $(grep -m2 error "$tmp/r.log")"; fi
-# Not distributed yet: refused (exit 2) with the key named, nothing written.
-for ex in quarter-blast-2d; do
-  ranks 2 "$bin" run "$src/tests/data/mpi/$ex.toml" --out "$tmp/refused-$ex" --quiet --set run.min_time_step_action=erode > "$tmp/r.log" 2>&1
-  rc=$?
-  if [ $rc -ne 0 ] && grep -q "in a distributed run are not available yet" "$tmp/r.log" && [ ! -e "$tmp/refused-$ex" ]; then
-    echo "ok   $ex refused: $(grep -m1 'not available yet' "$tmp/r.log" | cut -c1-110)"
-  else bad "$ex on 2 ranks: exit $rc, $(head -3 "$tmp/r.log")"; fi
-  [ "$(grep -c 'not available yet' "$tmp/r.log")" = 1 ] || bad "$ex: the refusal should be printed once"
+# The time-step floor's erosion (min_time_step_action = "erode"): the 800 m/s striker of
+# tests/cli/run_stops.sh erodes its controlling particles; at 2 and 3 ranks the same particles,
+# at the same cycles, and the same bytes.
+sed -e 's/velocity = \[10.0\]/velocity = [800.0]/' \
+    -e 's/^cfl = 0.3/cfl = 0.3\nmin_time_step = 5.0e-8\nmin_time_step_action = "erode"\nenergy_error_limit = 0.0/' \
+    -e 's/^end_time = .*/end_time = 2.0e-5/' "$src/examples/elastic-bar.toml" > "$tmp/erode.toml"
+OMP_NUM_THREADS=1 "$bin" run "$tmp/erode.toml" --out "$tmp/erode-1" --quiet > /dev/null || bad "erode on one rank"
+n1=$(grep "eroded: stable dt" "$tmp/erode-1/listing.txt" | sed 's/^.*cycle/cycle/')
+[ -n "$n1" ] || bad "erode: no particle eroded by the time-step floor on one rank"
+for n in 2 3; do
+  ranks $n "$bin" run "$tmp/erode.toml" --out "$tmp/erode-$n" --quiet > "$tmp/erode-$n.log" 2>&1 ||
+    { bad "erode on $n ranks"; cat "$tmp/erode-$n.log"; }
+  same_run "$tmp/erode-1" "$tmp/erode-$n"
+  [ "$(grep "eroded: stable dt" "$tmp/erode-$n/listing.txt" | sed 's/^.*cycle/cycle/')" = "$n1" ] &&
+    echo "ok   erode-$n: the same $(echo "$n1" | wc -l) erosions at the time-step floor as one rank" ||
+    bad "erode-$n: the erosions at the time-step floor differ from one rank's"
 done
-ranks 2 "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/refused-start" --quiet \
-  --set "run.start_from=$tmp/quarter-blast-2d-1/checkpoint.bcp" > "$tmp/r.log" 2>&1
-rc=$?
-if [ $rc -ne 0 ] && grep -q "key 'run.start_from'" "$tmp/r.log" && [ ! -e "$tmp/refused-start" ]; then
-  echo "ok   start_from refused: exit $rc, nothing written"
-else bad "start_from on 2 ranks: exit $rc, $(head -3 "$tmp/r.log")"; fi
+# [run] start_from a one-rank run's checkpoint (tests/cli/start_from.sh's B2: the rigid square
+# of tests/data/restart/mixed.toml removed, a TNT charge placed in the carried SPH block, which
+# is tied to an FE slab): every rank reads the file and builds the whole model, then splits it;
+# at 2 and 3 ranks the same bytes as one rank's.
+OMP_NUM_THREADS=1 "$bin" run "$src/tests/data/restart/mixed.toml" --out "$tmp/sf-A" --quiet > /dev/null 2>&1 ||
+  bad "start_from: run A"
+python3 - "$src/tests/data/restart/mixed.toml" "$tmp/sf-b2.toml" "$tmp/sf-A/checkpoint.bcp" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = re.sub(r"\[\[rigid_bodies\]\].*?(?=\[\[gauges\]\])", "", s, flags=re.S)  # the square and its contact
+s = s.replace("checkpoint_interval = 2.0e-5", f'start_from = "{sys.argv[3]}"')
+s = s.replace("end_time = 1.2e-4", "end_time = 2.0e-5").replace("output_interval = 3.0e-5", "output_interval = 1.0e-5")
+s += """
+[materials.TNT]
+preset = "TNT"
+
+[[charges]]
+name = "charge"
+material = "TNT"
+mass = 0.2
+shape = "sphere"
+center = [0.0, 0.036]
+spacing = 0.002
+
+[[gauges]]
+name = "above_charge"
+position = [0.004, 0.03]
+"""
+open(sys.argv[2], "w").write(s)
+PY
+OMP_NUM_THREADS=1 "$bin" run "$tmp/sf-b2.toml" --out "$tmp/start-from-1" --quiet > /dev/null 2>&1 || bad "start_from on one rank"
+grep -q "particles carried" "$tmp/start-from-1/listing.txt" || bad "start_from: nothing carried on one rank"
+for n in 2 3; do
+  ranks $n "$bin" run "$tmp/sf-b2.toml" --out "$tmp/start-from-$n" --quiet > "$tmp/sf-$n.log" 2>&1 ||
+    { bad "start_from on $n ranks"; cat "$tmp/sf-$n.log"; }
+  same_run "$tmp/start-from-1" "$tmp/start-from-$n"
+done
 # A stop: an energy limit far below the run's error stops every rank at the same cycle; rank 0
 # writes the last output and the summary says why.
 ranks 2 "$bin" run "$src/tests/data/mpi/quarter-blast-2d.toml" --out "$tmp/stop" --quiet \
