@@ -187,6 +187,18 @@ bool FeGauge<D>::relocate(const FeBody<D>& body) const {
 }
 
 template <int D>
+Vec<D> FeGauge<D>::start_position(const FeBody<D>& body) const {
+  if (kind_ == Kind::Node) return body.nodes.x0[index_];
+  if (kind_ == Kind::Point) return x_;
+  const auto [bi, e] = body.locate(index_);
+  const FeBlock& b = body.blocks[bi];
+  const int npe = b.nodes_per();
+  Vec<D> c{};
+  for (int a = 0; a < npe; ++a) c = c + body.nodes.x0[b.conn[e * npe + a]];
+  return c * (1.0 / npe);
+}
+
+template <int D>
 std::vector<double> FeGauge<D>::sample(const FeBody<D>& body) const {
   std::vector<double> v;
   const auto& n = body.nodes;

@@ -57,6 +57,9 @@ class FeGauge {
   bool follows() const { return kind_ != Kind::Point || follow_; }
   /// Node index, or global element index (Point: the element it is in now).
   size_t index() const { return index_; }
+  /// Where the gauge starts (m): its node's, its element centre's (mean of its nodes) or its
+  /// point's initial position.
+  Vec<D> start_position(const FeBody<D>& body) const;
   /// "node 12 of part column at [..]" for the CSV title.
   const std::string& where() const { return where_; }
   std::vector<std::string> columns() const;

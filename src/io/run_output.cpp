@@ -112,6 +112,49 @@ nlohmann::json culvert_report(const CulvertResult& c, Listing& listing) {
   return j;
 }
 
+/// summary.json's "ground_shock" object and its listing lines (analysis/ground_shock.hpp). A fit
+/// that cannot be made (a gauge that saw no motion) is reported as such, not thrown: the run is over.
+nlohmann::json ground_shock_report(const GroundShockSettings& gs, const std::vector<GaugeMeasures>& measures,
+                                   Listing& listing) {
+  std::vector<GroundShockPoint> pts;
+  for (const auto& g : gs.gauges)
+    pts.push_back({g.name, g.range, measures[g.measure].speed.value, measures[g.measure].speed.time});
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : pts)
+    points.push_back({{"gauge", p.gauge}, {"range_m", p.range}, {"scaled_range_m_per_kg3", p.range / std::cbrt(gs.charge_mass)},
+                      {"peak_velocity_m_s", p.peak_velocity}, {"time_s", p.time}});
+  nlohmann::json j{{"charge", gs.charge}, {"charge_mass_kg", gs.charge_mass}, {"points", points}};
+  listing.line(fmt::format("ground shock from charge {} ({:.4g} kg{}), peak velocity against range:", gs.charge,
+                           gs.charge_mass, gs.planar ? " per metre" : ""));
+  for (const auto& p : pts)
+    listing.line(fmt::format("  {:<16} R = {:.4g} m: {:.4g} m/s at {:.4g} ms", p.gauge, p.range, p.peak_velocity, 1e3 * p.time));
+  GroundShockFit f;
+  try {
+    f = fit_ground_shock(pts, gs.charge_mass, gs.manual_n, gs.planar);
+  } catch (const std::invalid_argument& e) {
+    j["fit"] = {{"error", e.what()}};
+    listing.line(fmt::format("  no fit: {}", e.what()));
+    return j;
+  }
+  j["fit"] = {{"n", f.n}, {"amplitude_m_s_at_1m", f.amplitude}, {"scaled_amplitude_m_s", f.scaled_amplitude},
+              {"r2", f.r2}, {"points", f.points}};
+  listing.line(fmt::format("  fit v = A R^-n: n = {:.3f}, A = {:.4g} m/s at 1 m ({:.4g} m/s at 1 m/kg^(1/3)), r2 = {:.4f}",
+                           f.n, f.amplitude, f.scaled_amplitude, f.r2));
+  if (gs.planar) {
+    j["tm5_855_1"] = {{"applies", false},
+                      {"note", "plane strain: the charge is a line charge (kg/m); TM 5-855-1 is for a point charge"}};
+    listing.line("  TM 5-855-1: not compared (plane strain: a line charge, the manual's formula is for a point charge)");
+  } else if (f.manual_n > 0.0) {
+    j["tm5_855_1"] = {{"applies", true},          {"n", f.manual_n},
+                      {"n_difference", f.n - f.manual_n}, {"velocity_f1_m_s", f.manual_velocity},
+                      {"apparent_coupling_factor", f.apparent_coupling}};
+    listing.line(fmt::format("  TM 5-855-1 with the soil's n = {}: fitted n {:+.3f} from it; the peaks are {:.3g} times "
+                             "the manual's at f = 1 (apparent coupling factor)",
+                             f.manual_n, f.n - f.manual_n, f.apparent_coupling));
+  }
+  return j;
+}
+
 /// summary.json's "fragments" object and the listing's lines (analysis/fragment_monitor.hpp).
 /// Masses: the model's, and the whole body's across the symmetry planes.
 nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsReport& r, Listing& listing) {
@@ -388,6 +431,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   nlohmann::json gauges = nlohmann::json::object();
   gauge_measurements(gauges);
   j["gauges"] = gauges;
+  if (model_.ground_shock) j["ground_shock"] = ground_shock_report(*model_.ground_shock, gauge_measures_, listing_);
   nlohmann::json est = nlohmann::json::array();  // bastion estimate's lines (analysis/estimates.hpp)
   for (const auto& l : estimates_) {
     nlohmann::json e = {{"subject", l.subject}, {"formula", l.formula}, {"unit", l.unit}, {"note", l.note}};

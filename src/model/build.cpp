@@ -362,6 +362,43 @@ Model<D> build_model(const Params& scenario) {
     model.gauges.push_back(std::move(gauge));
   }
 
+  // [ground_shock]: the peak velocity's attenuation along a line of gauges (analysis/ground_shock.hpp).
+  if (root.has("ground_shock")) {
+    const Params& t = root.table("ground_shock");
+    auto gs = std::make_shared<GroundShockSettings>();
+    if (charges.empty()) t.fail("charge", "no [[charges]] in the scenario: ranges are measured from a charge");
+    size_t c = 0;
+    if (t.has("charge")) {
+      gs->charge = t.string("charge");
+      while (c < charges.size() && charges[c].name != gs->charge) ++c;
+      if (c == charges.size()) t.fail("charge", fmt::format("found \"{}\", expected a [[charges]] name", gs->charge));
+    }
+    gs->charge = charges[c].name;
+    gs->charge_mass = charges[c].mass;
+    gs->planar = D == 2 && !hdr.axisymmetric;
+    gs->manual_n = t.number_in("attenuation_n", 0.0, 0.0, 10.0);
+    const auto names = t.strings("gauges");
+    if (names.size() < 2)
+      t.fail("gauges", fmt::format("found {} gauge(s), expected at least two (a slope needs two ranges)", names.size()));
+    for (const auto& name : names) {
+      GroundShockSettings::Gauge g{name, 0, 0.0};
+      Vec<D> x{};
+      bool found = false;
+      for (size_t k = 0; k < model.gauges.size() && !found; ++k)
+        if (model.gauges[k].name() == name) found = true, g.measure = k, x = model.gauges[k].position();
+      for (size_t k = 0; k < model.fe_gauges.size() && !found; ++k)
+        if (model.fe_gauges[k].name() == name)
+          found = true, g.measure = model.gauges.size() + k, x = model.fe_gauges[k].start_position(*model.fe);
+      if (!found) t.fail("gauges", fmt::format("found \"{}\", expected a [[gauges]] name", name));
+      for (const auto& other : gs->gauges)
+        if (other.name == name) t.fail("gauges", fmt::format("\"{}\" is named twice", name));
+      g.range = norm(x - charges[c].center);
+      if (!(g.range > 0.0)) t.fail("gauges", fmt::format("gauge \"{}\" is at the charge centre", name));
+      gs->gauges.push_back(g);
+    }
+    model.ground_shock = gs;
+  }
+
   // [run] start_from: the shared bodies take another run's state (model/start_from.hpp).
   if (!sim.run.start_from.empty())
     model.start_notes = apply_start_from<D>(model, sim.run.start_from, sim.run.start_from_where);

@@ -9,6 +9,7 @@
 #include "analysis/crater_monitor.hpp"
 #include "analysis/culvert_monitor.hpp"
 #include "analysis/fragment_monitor.hpp"
+#include "analysis/ground_shock.hpp"
 #include "core/params.hpp"
 #include "model/build_fe.hpp"
 #include "solver/gauges.hpp"
@@ -44,6 +45,7 @@ struct Model {
   std::shared_ptr<CraterMonitor> crater;  // [crater] (2D only), null without one
   std::shared_ptr<CulvertMonitor> culvert;  // [culvert] (2D planar only), null without one
   std::shared_ptr<FragmentMonitor<D>> fragments;  // [fragments] (2D, 3D), null without one
+  std::shared_ptr<GroundShockSettings> ground_shock;  // [ground_shock], null without one
 };
 
 /// Build everything and run root.finish() (unknown keys). Nothing is written to disk.

@@ -1,4 +1,4 @@
-// Scenario keys: The top level, [run], [sph], [fe], [gravity], [crater], [culvert], [fragments], [[gauges]], [[deposits]].
+// Scenario keys: The top level, [run], [sph], [fe], [gravity], [crater], [culvert], [fragments], [ground_shock], [[gauges]], [[deposits]].
 // Each row: table, key, type, unit, default, range, meaning (core/schema.hpp says what each
 // field may hold). The builders' reads are checked against these rows (Params::check_read), and
 // docs/scenario-reference.md is printed from them: change a key here and in its builder together.
@@ -28,6 +28,8 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "a body's damage growth (every history row) and its fragments at the end (2D, 3D)"},
       {"scenario", "gauges", "tables:gauges", "", "(none)", "",
        "gauges: SPH points, or FE nodes and elements (with part)"},
+      {"scenario", "ground_shock", "table:ground_shock", "", "(none)", "",
+       "ground-shock attenuation: the gauges' peak velocities against range, fitted as v = A R^-n"},
       {"scenario", "gravity", "table:gravity", "", "(none)", "",
        "gravity and the geostatic initial stress"},
       {"scenario", "materials", "table:materials", "", "(none)", "",
@@ -168,6 +170,12 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "the SPH body whose particles are measured"},
       {"crater", "charge", "string", "", "(the first charge)", "",
        "the charge at the crater's centre"},
+      {"ground_shock", "charge", "string", "", "(the first charge)", "",
+       "the charge the ranges are measured from (its centre) and whose mass scales them"},
+      {"ground_shock", "gauges", "strings", "", "(required)", "",
+       "the gauges along the line (at least two), by name; each one's range is from its start position"},
+      {"ground_shock", "attenuation_n", "number", "-", "0", "[0, 10]",
+       "TM 5-855-1's attenuation n for the soil, reported beside the fit with the apparent coupling factor (0: none)"},
   });
 }
 

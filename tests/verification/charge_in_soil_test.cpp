@@ -59,6 +59,10 @@ std::string coarse(bool charge, bool transmitting, double end_time) {
     const auto a = s.find("\n[[charges]]\n"), b = s.find("\n[[buffers]]\n");
     EXPECT_TRUE(a != std::string::npos && b != std::string::npos && a < b);
     s.erase(a, b - a);
+    // Its ground-shock fit goes too (ranges are measured from the charge); it is the last table.
+    const auto g = s.find("\n[ground_shock]");
+    EXPECT_NE(g, std::string::npos);
+    if (g != std::string::npos) s.erase(g);
   }
   if (!transmitting) replace(s, "name = \"far_soil\"\n", "name = \"far_soil\"\ntransmitting = false\n");
   return s;

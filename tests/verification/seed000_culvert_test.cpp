@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +57,25 @@ TEST(Seed000Culvert, CoarseBaseCaseShockAttenuatesAndTheNearWallMovesMostAtMidHe
     EXPECT_LT(g[line[k]]["peak_velocity"]["time_s"].get<double>(), g[line[k + 1]]["peak_velocity"]["time_s"].get<double>())
         << line[k];
   }
+
+  // [ground_shock]: the solver's own fit of gauges 8-11 (v = A R^-n, ranges from the charge
+  // centre at [0, -1] m) is the least-squares line through the gauges' peaks; plane strain, so no
+  // TM 5-855-1 comparison (a line charge).
+  const auto& gs = s["ground_shock"];
+  const double ranges[] = {1.5, 3.0, 4.5, 5.5};
+  double sx = 0.0, sy = 0.0, sxx_ = 0.0, sxy = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(gs["points"][k]["gauge"], line[k]);
+    EXPECT_NEAR(gs["points"][k]["range_m"].get<double>(), ranges[k], 0.06) << line[k];  // FE: the nearest node
+    const double x = std::log(gs["points"][k]["range_m"].get<double>());
+    const double y = std::log(g[line[k]]["peak_velocity"]["value"].get<double>());
+    sx += x, sy += y, sxx_ += x * x, sxy += x * y;
+  }
+  const double n_ls = -(sxy - sx * sy / 4.0) / (sxx_ - sx * sx / 4.0);
+  std::printf("ground shock: n = %.3f, A = %.3g m/s at 1 m, r2 = %.4f\n", gs["fit"]["n"].get<double>(),
+              gs["fit"]["amplitude_m_s_at_1m"].get<double>(), gs["fit"]["r2"].get<double>());
+  EXPECT_NEAR(gs["fit"]["n"].get<double>(), n_ls, 1e-9);
+  EXPECT_FALSE(gs["tm5_855_1"]["applies"].get<bool>());
 
   const auto& c = s["culvert"];
   const double peak = c["near_wall_displacement"]["peak_m"], height = c["near_wall_displacement"]["height_m"];
