@@ -44,30 +44,7 @@ for k, tol in [("kinetic", 0), ("internal", 0), ("hourglass", 0), ("momentum_x",
 PY
 
 # B2: square and contact removed, a charge in the struck face, a new gauge, other outputs.
-python3 - "$a" "$tmp/b2.toml" "$ck" <<'PY'
-import re, sys
-s = open(sys.argv[1]).read()
-s = re.sub(r"\[\[rigid_bodies\]\].*?(?=\[\[gauges\]\])", "", s, flags=re.S)  # square and its contact
-s = s.replace("checkpoint_interval = 2.0e-5", f'start_from = "{sys.argv[3]}"')
-s = s.replace("end_time = 1.2e-4", "end_time = 2.0e-5").replace("output_interval = 3.0e-5", "output_interval = 1.0e-5")
-s += '''
-[materials.TNT]
-preset = "TNT"
-
-[[charges]]
-name = "charge"
-material = "TNT"
-mass = 0.2
-shape = "sphere"
-center = [0.0, 0.036]
-spacing = 0.002
-
-[[gauges]]
-name = "above_charge"
-position = [0.004, 0.03]
-'''
-open(sys.argv[2], "w").write(s)
-PY
+python3 "$src/tests/data/restart/start_from_b2.py" "$a" "$tmp/b2.toml" "$ck"
 "$bin" run "$tmp/b2.toml" --out "$tmp/B2" --threads 1 --quiet > "$tmp/b2.out" 2>&1 || { bad "run B2"; cat "$tmp/b2.out"; }
 python3 - "$tmp/A" "$tmp/B2" <<'PY' && ok "B2: square removed, charge placed and detonated, block carried less the overlap" || bad "B2"
 import json, sys, os

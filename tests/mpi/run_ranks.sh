@@ -142,30 +142,7 @@ done
 # at 2 and 3 ranks the same bytes as one rank's.
 OMP_NUM_THREADS=1 "$bin" run "$src/tests/data/restart/mixed.toml" --out "$tmp/sf-A" --quiet > /dev/null 2>&1 ||
   bad "start_from: run A"
-python3 - "$src/tests/data/restart/mixed.toml" "$tmp/sf-b2.toml" "$tmp/sf-A/checkpoint.bcp" <<'PY'
-import re, sys
-s = open(sys.argv[1]).read()
-s = re.sub(r"\[\[rigid_bodies\]\].*?(?=\[\[gauges\]\])", "", s, flags=re.S)  # the square and its contact
-s = s.replace("checkpoint_interval = 2.0e-5", f'start_from = "{sys.argv[3]}"')
-s = s.replace("end_time = 1.2e-4", "end_time = 2.0e-5").replace("output_interval = 3.0e-5", "output_interval = 1.0e-5")
-s += """
-[materials.TNT]
-preset = "TNT"
-
-[[charges]]
-name = "charge"
-material = "TNT"
-mass = 0.2
-shape = "sphere"
-center = [0.0, 0.036]
-spacing = 0.002
-
-[[gauges]]
-name = "above_charge"
-position = [0.004, 0.03]
-"""
-open(sys.argv[2], "w").write(s)
-PY
+python3 "$src/tests/data/restart/start_from_b2.py" "$src/tests/data/restart/mixed.toml" "$tmp/sf-b2.toml" "$tmp/sf-A/checkpoint.bcp"
 OMP_NUM_THREADS=1 "$bin" run "$tmp/sf-b2.toml" --out "$tmp/start-from-1" --quiet > /dev/null 2>&1 || bad "start_from on one rank"
 grep -q "particles carried" "$tmp/start-from-1/listing.txt" || bad "start_from: nothing carried on one rank"
 for n in 2 3; do
