@@ -71,13 +71,13 @@ struct Particles {
     pt.for_each_array(f);
   }
 
-  using Fields = HaloFields;
+  /// f(array) for the arrays of `which` (HaloFields above says what each refresh moves).
   template <class F>
-  void for_each_array(Fields which, F&& f) {
+  void for_each_array(HaloFields which, F&& f) {
     switch (which) {
-      case Fields::All: for_each_array(f); return;
-      case Fields::Motion: f(x); f(v); f(a); f(m); f(h); pt.for_each_array(f); return;
-      case Fields::Stress:
+      case HaloFields::All: for_each_array(f); return;
+      case HaloFields::Motion: f(x); f(v); f(a); f(m); f(h); pt.for_each_array(f); return;
+      case HaloFields::Stress:
         f(eta_w); f(h_next); f(Binv); f(visc_q);
         pt.for_each_stress_array(f);
         return;

@@ -26,11 +26,9 @@ namespace bastion {
 
 namespace {
 
-using Fields = HaloFields;
-
 /// Bytes of one particle's record (the element of every array of `which`).
 template <int D>
-size_t record_bytes(const Particles<D>& pc, Fields which = Fields::All) {
+size_t record_bytes(const Particles<D>& pc, HaloFields which = HaloFields::All) {
   size_t b = 0;
   const_cast<Particles<D>&>(pc).for_each_array(which, [&b](auto& v) { b += sizeof(v[0]); });
   return b;
@@ -39,7 +37,7 @@ size_t record_bytes(const Particles<D>& pc, Fields which = Fields::All) {
 /// Append rows of the per-particle arrays of `which` (count first) to out: one resize, then copies.
 template <int D>
 void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::vector<uint8_t>& out,
-               Fields which = Fields::All) {
+               HaloFields which = HaloFields::All) {
   auto& p = const_cast<Particles<D>&>(pc);  // for_each_array is shared with writers; nothing is changed here
   const uint64_t n = count;
   size_t at = out.size();
@@ -58,7 +56,7 @@ void pack_rows(const Particles<D>& pc, const uint32_t* rows, size_t count, std::
 /// advances pos. p must already hold at + count particles; `which` as it was packed.
 template <int D>
 size_t unpack_rows(const std::vector<uint8_t>& in, size_t& pos, Particles<D>& p, size_t at,
-                   Fields which = Fields::All) {
+                   HaloFields which = HaloFields::All) {
   uint64_t n = 0;
   std::memcpy(&n, in.data() + pos, sizeof n);
   pos += sizeof n;
@@ -333,7 +331,7 @@ void SphSystem<D>::build_halo() {
 }
 
 template <int D>
-void SphSystem<D>::exchange_halo(Fields which) {
+void SphSystem<D>::exchange_halo(HaloFields which) {
   if (!halo_ready_) return;
   const int P = comm_->size(), me = comm_->rank();
   auto& send = xsend_;
@@ -516,7 +514,7 @@ typename SphSystem<D>::DomainStats SphSystem<D>::domain_stats() const {
   st.owned = own1_ - own0_;
   st.halo = p.n_real - st.owned;
   st.ghosts = p.size() - p.n_real;
-  const size_t record = record_bytes(p, Fields::Motion) + record_bytes(p, Fields::Stress);
+  const size_t record = record_bytes(p, HaloFields::Motion) + record_bytes(p, HaloFields::Stress);
   for (const auto& rows : halo_send_) st.bytes_sent += rows.size() * record + 2 * sizeof(uint64_t);
   return st;
 }
@@ -548,7 +546,7 @@ SphSystem<D>::AllParticles::~AllParticles() {
   template void SphSystem<D>::drop_halo();                      \
   template void SphSystem<D>::sort_particles(double);           \
   template void SphSystem<D>::build_halo();                     \
-  template void SphSystem<D>::exchange_halo(Fields);                  \
+  template void SphSystem<D>::exchange_halo(HaloFields);                  \
   template void SphSystem<D>::visit_domain_state(StateVisitor&); \
   template void SphSystem<D>::gather(Particles<D>&, int) const;  \
   template void SphSystem<D>::gather_with_ghosts(Particles<D>&, int) const;  \

@@ -98,7 +98,7 @@ void SphSystem<D>::drift(double dt) {
 template <int D>
 void SphSystem<D>::prepare(double time) {
   pair_cache_ok_ = false;  // positions moved (drift)
-  exchange_halo(Fields::Motion);  // distributed: the halo's copies of this step's drifted particles
+  exchange_halo(HaloFields::Motion);  // distributed: the halo's copies of this step's drifted particles
   refresh_ghost_kinematics();
   bool rebuild = nlist_.builds() == 0 || nlist_.needs_rebuild(p.x, p.h);
   if (distributed()) rebuild = comm_->any(rebuild);  // every rank rebuilds together
@@ -156,7 +156,7 @@ void SphSystem<D>::update_materials(double dt, double time) {
     p.pt.scatter(i, st);
   }
   check_state(time);
-  exchange_halo(Fields::Stress);  // the forces read the partners' new stress
+  exchange_halo(HaloFields::Stress);  // the forces read the partners' new stress
   if (any_art_stress_) compute_artificial_stress();
   refresh_ghost_state();
 }

@@ -170,10 +170,9 @@ class SphSystem final : public Body<D> {
   /// Send every owned particle within reach of another rank's particles to it (after a sort or
   /// a rebuild); the stores become [lower ranks' halo | owned | higher ranks' halo].
   void build_halo();
-  /// The halo's copies refreshed from their owners: the arrays of `which` (Particles::Fields
+  /// The halo's copies refreshed from their owners: the arrays of `which` (HaloFields
   /// says which the stage after it reads). Collective.
-  using Fields = HaloFields;
-  void exchange_halo(Fields which);
+  void exchange_halo(HaloFields which);
   /// The split's state in a checkpoint: the rank count and this rank, the owned range, the halo's
   /// layout and send lists, the work per particle. A checkpoint is one rank's file, and a restart
   /// takes the same rank count (the store's layout is the rank's).
