@@ -6,6 +6,7 @@
 //   E'' = n (n-1) g^(n-2) (W' / W0)^2 + n g^(n-1) W'' / W0
 // (W' = dW/dr from sph/kernels.hpp, W'' = d2W/dr2 below). This replaced a central difference of E
 // with step 1e-4 h, which agreed to about 1e-7 (tests/unit/coupling_contact_pair_test.cpp).
+#include <algorithm>
 #include <cmath>
 
 #include "sph/kernels.hpp"
@@ -30,16 +31,22 @@ inline double kernel_second_derivative(const Kernel<D>& kern, double r, double h
   else return s * (-20.0) * t * t * (1.0 - 4.0 * q);                // d/dq[-20 q (1-q)^3]
 }
 
-/// |E''(r)| + |E'(r)| / r per unit V_i V_j K, 1/m^2 (with W0 = W(dp, h), n >= 2).
+/// |E''(r)| + |E'(r)| / r per unit V_i V_j K, 1/m^2 (with W0 = W(dp, h), n >= 2), for the pair
+/// energy E(r) = (W(r + off, h) / W0)^n: `off` (m, >= 0) is the contact's surface offset
+/// (contact_potential.hpp), the kernel read that much farther than the centres are apart.
 template <int D>
-inline double pair_stiffness(const Kernel<D>& kern, double r, double h, double W0, double n) {
-  const double g = kern.value(r, h) / W0;
+inline double pair_stiffness(const Kernel<D>& kern, double r, double h, double W0, double n, double off = 0.0) {
+  const double q = r + off;
+  const double g = kern.value(q, h) / W0;
   if (!(g > 0.0)) return 0.0;
-  const double gor = kern.grad_over_r(r, h);  // W' / r
+  const double gor = kern.grad_over_r(q, h);  // W'(q) / q
   const double gn2 = std::pow(g, n - 2.0);
-  const double w1 = r * gor / W0;              // W' / W0
-  const double e2 = n * gn2 * ((n - 1.0) * w1 * w1 + g * kernel_second_derivative<D>(kern, r, h) / W0);
-  const double e1 = n * gn2 * g / W0 * std::abs(gor);
+  const double w1 = q * gor / W0;              // W' / W0
+  const double e2 = n * gn2 * ((n - 1.0) * w1 * w1 + g * kernel_second_derivative<D>(kern, q, h) / W0);
+  // |E'| / r. With an offset the direction term grows without bound as r -> 0 (a particle on
+  // the node); r is floored at off / 2 there, where a particle never gets in practice.
+  const double e1 = off == 0.0 ? n * gn2 * g / W0 * std::abs(gor)
+                               : n * gn2 * g * std::abs(w1) / std::max(r, 0.5 * off);
   return std::abs(e2) + e1;
 }
 

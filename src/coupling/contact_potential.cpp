@@ -195,20 +195,20 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
       if (booked_[id]) continue;
       booked_[id] = 1;
       booked_ids.push_back(id);
-      const double hp = p.h0[i], pref = (p.m[i] / rho0_) * V0_ * K_;
+      const double hp = p.h0[i], pref = (p.m[i] / rho0_) * V0_ * K_, off = opt_.offset * hp / h_factor_;
       for (size_t s = 0; s < ids_.size(); ++s) {  // rare (once per eroded particle): no grid
         const int j = ids_[s];
         const double r = norm(p.x[i] - X[j]);
         const double h = opt_.average_smoothing ? 0.5 * (hp + hn_[s]) : hp;
-        if (r >= Kernel<D>::kSupport * h) continue;
+        if (r + off >= Kernel<D>::kSupport * h) continue;
         const double W0 = kern.value(h / h_factor_, h);
         if constexpr (D == 2) {
           if (axisym_) {
-            booked_terms.push_back(pref * contact::ring_pair(kern, p.x[i], X[j], wn_[s], h, W0, nexp).e);
+            booked_terms.push_back(pref * contact::ring_pair(kern, p.x[i], X[j], wn_[s], h, W0, nexp, off).e);
             continue;
           }
         }
-        booked_terms.push_back(pref * std::pow(kern.value(r, h) / W0, nexp));
+        booked_terms.push_back(pref * std::pow(kern.value(r + off, h) / W0, nexp));
       }
     }
     if (sph.distributed()) {
@@ -253,6 +253,7 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
         if (out) continue;
         const double Vi = p.m[i] / rho0_;
         const double pref = Vi * V0_ * K_;
+        const double off = opt_.offset * hp / h_factor_;  // surface offset, m
         Vec<D> Fi{};
         std::array<long, D> c = c0;
         for (;;) {
@@ -261,14 +262,14 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
             const Vec<D> xij = p.x[i] - X[j];
             const double r = norm(xij);
             const double h = opt_.average_smoothing ? 0.5 * (hp + hn_[s]) : hp;
-            if (r >= Kernel<D>::kSupport * h) continue;
+            if (r + off >= Kernel<D>::kSupport * h) continue;
             const double W0 = kern.value(h / h_factor_, h);
             double pot, kij;
             Vec<D> F;
             if constexpr (D == 2) {
               if (axisym_) {
                 // Ring pair (contact_ring.hpp); reaches the support only where the in-plane r does.
-                const contact::RingPair rp = contact::ring_pair(kern, p.x[i], X[j], wn_[s], h, W0, nexp);
+                const contact::RingPair rp = contact::ring_pair(kern, p.x[i], X[j], wn_[s], h, W0, nexp, off);
                 if (!(rp.e > 0.0) && !(rp.k > 0.0)) continue;
                 pot = pref * rp.e;
                 F = -pref * rp.grad;
@@ -279,15 +280,19 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
                 continue;
               }
             }
-            const double g = kern.value(r, h) / W0;
+            const double g = kern.value(r + off, h) / W0;
             const double gn1 = std::pow(g, nexp - 1.0);
             pot = pref * gn1 * g;
-            F = (-pref * nexp * gn1 / W0 * kern.grad_over_r(r, h)) * xij;  // repulsive
+            // dE/dr / r; with an offset W'(r + off) / r (no direction on the node itself).
+            const double gor = off == 0.0 ? kern.grad_over_r(r, h)
+                               : r > 0.0  ? kern.grad_over_r(r + off, h) * (r + off) / r
+                                          : 0.0;
+            F = (-pref * nexp * gn1 / W0 * gor) * xij;  // repulsive
             Fi += F;
             // Pair stiffness for the step: radial |E''| and transverse |E'|/r, the larger of its
             // values at r and at 0.8 r (a particle closing in during the step).
-            kij = pref * std::max(contact::pair_stiffness<D>(kern, r, h, W0, nexp),
-                                  contact::pair_stiffness<D>(kern, 0.8 * r, h, W0, nexp));
+            kij = pref * std::max(contact::pair_stiffness<D>(kern, r, h, W0, nexp, off),
+                                  contact::pair_stiffness<D>(kern, 0.8 * r, h, W0, nexp, off));
             kp_[i] += kij;
             recs.push_back(PairRecord{F, pot, kij, s});
           }

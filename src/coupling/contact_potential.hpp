@@ -36,7 +36,17 @@
 //                              average value of the smoothing length") [default]; or
 //                              "particle": h = h0_i. With nodes at half the particle spacing the
 //                              particles stand 0.86 spacings off the surface instead of 1.38
-//                              (2D ogive at 600 m/s), and the Forrestal depth grows accordingly.
+//                              (2D ogive at 600 m/s, offset 0), and the Forrestal depth grows
+//                              accordingly.
+//   offset = 0.5              optional, in particle spacings dp_i (0 to 2): the kernel is read at
+//                              r + offset dp_i, as if each node stood that much behind the surface.
+//                              The nodes lie on the body's surface, but in the potential they act
+//                              as wall particles, and a wall particle stands half a spacing behind
+//                              the wall. With 0 (Eqs. 14-18 as printed) the particles held off
+//                              1.1 spacings under load, so their volumes ended 0.6 spacings short
+//                              of the surface: a penetrator acted thicker by a gap that shrinks
+//                              only with dp (the Forrestal depth followed it). With 0.5 they hold
+//                              off 0.58 (docs/validation.md, "The contact's stand-off").
 // 2D axisymmetric (x = r, y = z): the body must be a rigid body of revolution (it translates along
 // the axis only); particle and node are rings, the pair energy is the 3D one summed round the
 // node's circle (coupling/contact_ring.hpp), V0 is the mean planar particle area (dp^2) and K is
@@ -61,6 +71,7 @@ class ContactPotential final : public Interaction<D> {
     double stiffness_factor = 1.0;  // k
     double exponent = 4.0;          // n
     bool average_smoothing = true;  // smoothing = "average" (false: "particle")
+    double offset = 0.5;            // surface offset, in particle spacings (see above)
     SourceLoc where;
   };
   /// nodes: the node store of the Lagrange body; node_ids: the nodes of it that take part;

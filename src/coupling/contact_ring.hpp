@@ -89,13 +89,15 @@ inline double ring_angle_limit(double ri, double rj, double dz2, double s) {
 }
 
 /// xi = (r_i, z_i) of the particle, xj = (r_j, z_j) of the node, weight = N_j, h the pair's
-/// smoothing length, W0 = W(dp, h), n the exponent. The stiffness integrand is the larger of the
-/// 3D pair stiffness at rho and 0.8 rho (as in the 3D pair: a particle closing in in a step).
+/// smoothing length, W0 = W(dp, h), n the exponent, off the surface offset (m; the kernel is read
+/// at rho + off, contact_pair.hpp). The stiffness integrand is the larger of the 3D pair
+/// stiffness at rho and 0.8 rho (as in the 3D pair: a particle closing in in a step).
 inline RingPair ring_pair(const Kernel<2>& kern, const Vec<2>& xi, const Vec<2>& xj, double weight, double h, double W0,
-                          double n) {
+                          double n, double off = 0.0) {
   RingPair out;
   const double ri = std::abs(xi[0]), rj = std::abs(xj[0]), dz = xi[1] - xj[1], dz2 = dz * dz;
-  const double S = Kernel<2>::kSupport * h;
+  const double S = Kernel<2>::kSupport * h - off;  // reach of the centres' distance rho
+  if (!(S > 0.0)) return out;
   const auto& G = gauss_rule<16>();
   const auto& Gk = gauss_rule<8>();
   const double scale = weight / std::numbers::pi;  // (N_j / 2 pi) times 2 (even integrand)
@@ -106,11 +108,13 @@ inline RingPair ring_pair(const Kernel<2>& kern, const Vec<2>& xi, const Vec<2>&
       const double phi = pe * G.t[k], cs = std::cos(phi);
       const double dr = ri - rj * cs;
       const double rho = std::sqrt(std::max(0.0, dr * dr + rj * rj * (1.0 - cs * cs) + dz2));
-      const double g = kern.value(rho, h) / W0;
+      const double g = kern.value(rho + off, h) / W0;
       if (!(g > 0.0)) continue;
       const double gn1 = power(g, n - 1.0);
       e += G.w[k] * gn1 * g;
-      const double f = G.w[k] * n * gn1 / W0 * kern.grad_over_r(rho, h);  // d(g^n)/drho / rho
+      if (off > 0.0 && !(rho > 0.0)) continue;  // on the point itself: no direction
+      const double gor = off == 0.0 ? kern.grad_over_r(rho, h) : kern.grad_over_r(rho + off, h) * (rho + off) / rho;
+      const double f = G.w[k] * n * gn1 / W0 * gor;  // d(g^n)/drho / rho
       gr += f * dr;
       gz += f * dz;
     }
@@ -124,7 +128,7 @@ inline RingPair ring_pair(const Kernel<2>& kern, const Vec<2>& xi, const Vec<2>&
       const double phi = pk * Gk.t[k], cs = std::cos(phi);
       const double dr = ri - rj * cs;
       const double rho = std::sqrt(std::max(0.0, dr * dr + rj * rj * (1.0 - cs * cs) + dz2));
-      ks += Gk.w[k] * std::max(pair_stiffness<2>(kern, rho, h, W0, n), pair_stiffness<2>(kern, 0.8 * rho, h, W0, n));
+      ks += Gk.w[k] * std::max(pair_stiffness<2>(kern, rho, h, W0, n, off), pair_stiffness<2>(kern, 0.8 * rho, h, W0, n, off));
     }
     out.k = scale * pk * ks;
   }

@@ -21,6 +21,7 @@ void add_contacts(const Params& root, Simulation<D>& sim, FeBody<D>* fe) {
     o.stiffness_factor = t.number_in("stiffness_factor", 1.0, 1e-6, 1e6);
     o.exponent = t.number_in("exponent", 4.0, 2.0, 16.0);
     o.average_smoothing = t.choice("smoothing", "average", {"particle", "average"}) == "average";
+    o.offset = t.number_in("offset", 0.5, 0.0, 2.0);
     o.where = t.loc();
     if constexpr (D == 1) t.fail("body", "contacts need dimension = 2 or 3");
     if (!sim.sph) t.fail("sph_body", fmt::format("found \"{}\", but the run has no [[bodies]] (SPH)", o.sph_body));

@@ -300,6 +300,8 @@ void add_fe_keys(std::vector<KeyDecl>& d) {
        "FE part or rigid body"},
       {"contacts", "exponent", "number", "-", "4", "[2, 16]",
        "exponent of the penalty potential"},
+      {"contacts", "offset", "number", "dp", "0.5", "[0, 2]",
+       "the kernel is read this many particle spacings beyond the centres' distance (0.5: wall particles half a spacing behind the surface)"},
       {"contacts", "smoothing", "choice", "", "average", "particle | average",
        "smoothing of the contact normal: per particle or averaged"},
       {"contacts", "sph_body", "string", "", "(required)", "",

@@ -3,9 +3,10 @@
 # Forrestal file at 45 mm. The depth of penetration is the ogive tip's travel past the target's
 # face, the face being the first particles' extent (half a spacing ahead of them): at 332 m/s
 # to 2 ms it must equal tip0 + displacement - face from the rigid body's own record, with
-# time_to_rest null (still moving); at 5 m/s the body is stopped by the contact before it
-# reaches the face and thrown back: time_to_rest is set, and the deepest (negative: above the
-# face) is where it stopped.
+# time_to_rest null (still moving); at 5 m/s the body is stopped by the contact within the first
+# particles' half spacing (the tip, a point, passes the face by about a quarter spacing with the
+# contact's offset of half a spacing; it stopped above the face without it) and thrown back:
+# time_to_rest is set, and the deepest is where it stopped.
 set -u
 bin=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -30,7 +31,7 @@ if not (0.3 < pen["depth_m"] < 0.7): bad.append(f"fast: depth {pen['depth_m']} m
 if abs(pen["max_depth_m"] - pen["depth_m"]) > 1e-12: bad.append("fast: deepest is not the current depth while moving in")
 slow = json.load(open(f"{tmp}/slow/summary.json"))["rigid_bodies"][0]["penetration"]
 if slow["time_to_rest_s"] is None: bad.append("slow: no time_to_rest")
-if not (slow["max_depth_m"] < 0.0 and slow["depth_m"] < slow["max_depth_m"]): bad.append(f"slow: not held off the face, or not rebounding: {slow}")
+if not (slow["max_depth_m"] < 0.5 * 0.045 and slow["depth_m"] < slow["max_depth_m"]): bad.append(f"slow: not held within half a spacing of the face, or not rebounding: {slow}")
 if slow["time_to_rest_s"] is not None and abs(slow["max_depth_time_s"] - slow["time_to_rest_s"]) > 2e-5: bad.append(f"slow: deepest not when it stopped: {slow}")
 for b in bad: print("FAIL", b)
 print("fast:", pen); print("slow:", slow)

@@ -11,14 +11,16 @@
 using namespace bastion;
 
 namespace {
-/// The former numerical form: |E''| by a central difference of E plus |E'| / r.
+/// The former numerical form: |E''| by a central difference of E plus |E'| / r, for
+/// E(r) = (W(r + off, h) / W0)^n (off: the surface offset; |E'| / r with r floored at off / 2).
 template <int D>
-double numerical_stiffness(const Kernel<D>& kern, double rr, double h, double W0, double n) {
+double numerical_stiffness(const Kernel<D>& kern, double rr, double h, double W0, double n, double off = 0.0) {
   const double d = 1e-4 * h;
-  auto E = [&](double x) { return std::pow(kern.value(std::max(x, 0.0), h) / W0, n); };
+  auto E = [&](double x) { return std::pow(kern.value(std::max(x, 0.0) + off, h) / W0, n); };
   const double e2 = std::abs(E(rr + d) - 2.0 * E(rr) + E(std::abs(rr - d))) / (d * d);
-  const double g1 = kern.value(rr, h) / W0;
-  const double e1 = n * std::pow(g1, n - 1.0) / W0 * std::abs(kern.grad_over_r(rr, h));
+  const double q = rr + off, g1 = kern.value(q, h) / W0;
+  const double e1 = n * std::pow(g1, n - 1.0) / W0 * std::abs(q * kern.grad_over_r(q, h)) /
+                    (off == 0.0 ? q : std::max(rr, 0.5 * off));
   return e2 + e1;
 }
 
@@ -39,6 +41,15 @@ void compare(KernelType type) {
         EXPECT_GE(closed, 0.0);
       }
       EXPECT_EQ(contact::pair_stiffness<D>(kern, 2.0 * h, h, W0, n), 0.0);
+      // With the surface offset of half a spacing: the same check, and nothing past 2h - off.
+      const double off = 0.5 * h / 1.3;
+      for (int k = 0; k < 400; ++k) {
+        const double r = k * (2.0 * h - off) / 400.0 + 3e-3 * h;
+        if (std::abs(r + off - h) < 2e-3 * h) continue;  // the knot q = 1
+        const double closed = contact::pair_stiffness<D>(kern, r, h, W0, n, off);
+        EXPECT_NEAR(closed, numerical_stiffness<D>(kern, r, h, W0, n, off), 2e-7 * kmax) << "D " << D << " r/h " << r / h << " n " << n << " offset";
+      }
+      EXPECT_EQ(contact::pair_stiffness<D>(kern, 2.0 * h - off, h, W0, n, off), 0.0);
     }
   }
 }

@@ -69,20 +69,22 @@ TEST(ContactRingPair, GradientIsTheDerivativeOfTheEnergy) {
     const double h = 0.0195, n = 4.0, W0 = k2.value(h / 1.3, h);
     for (double rj : {0.0, 0.004, 0.02, 0.3}) {
       const double weight = std::max(1.0, 2.0 * std::numbers::pi * rj / 0.006);
+      // With and without the surface offset (half a spacing, contact_potential.hpp).
+      for (const double so : {0.0, 0.5 * h / 1.3})
       for (const Vec<2> off : {Vec<2>{{0.011, 0.004}}, Vec<2>{{0.003, -0.02}}, Vec<2>{{0.025, 0.01}}}) {
         const Vec<2> xj{{rj, 0.0}}, xi = xj + off;
         if (xi[0] <= 0.0) continue;
-        const contact::RingPair rp = contact::ring_pair(k2, xi, xj, weight, h, W0, n);
+        const contact::RingPair rp = contact::ring_pair(k2, xi, xj, weight, h, W0, n, so);
         ASSERT_GT(rp.e, 0.0);
         ASSERT_GT(rp.k, 0.0);
         const double eps = 1e-6 * h;
         for (int a = 0; a < 2; ++a) {
           Vec<2> xp = xi, xm = xi;
           xp[a] += eps, xm[a] -= eps;
-          const double fd = (contact::ring_pair(k2, xp, xj, weight, h, W0, n).e - contact::ring_pair(k2, xm, xj, weight, h, W0, n).e) / (2.0 * eps);
+          const double fd = (contact::ring_pair(k2, xp, xj, weight, h, W0, n, so).e - contact::ring_pair(k2, xm, xj, weight, h, W0, n, so).e) / (2.0 * eps);
           // Quadrature over a range that moves with the particle: the derivative of the rule and
           // the rule of the derivative differ by its (small) error.
-          EXPECT_NEAR(rp.grad[a], fd, 1e-4 * norm(rp.grad) + 1e-9) << "rj " << rj << " axis " << a;
+          EXPECT_NEAR(rp.grad[a], fd, 1e-4 * norm(rp.grad) + 1e-9) << "rj " << rj << " axis " << a << " offset " << so;
         }
       }
     }

@@ -15,19 +15,25 @@
 
 using namespace bastion;
 
-TEST(ContactPotential, RigidImpactConservesMomentumAndEnergyWithoutPenetration) {
+namespace {
+/// The example's run to 0.1 ms with the contact's surface offset `offset` (spacings); returns the
+/// closest approach of a particle centre to the square's outline over the run, m.
+double rigid_impact(double offset) {
   Params root = test::load_example("rigid-impact.toml");
+  test::set_number(const_cast<Params&>(*root.tables("contacts").at(0)), "offset", offset);
   Model<2> model = build_model<2>(root);
   auto& sim = *model.sim;
   sim.initialize();
   const ContactPotential<2>* con = nullptr;
   for (const auto& i : sim.interactions)
     if (auto* c = dynamic_cast<const ContactPotential<2>*>(i.get())) con = c;
-  ASSERT_NE(con, nullptr);
+  if (!con) ADD_FAILURE() << "no contact";
+  if (!con) return -1.0;
   RigidBody<2>* rb = nullptr;
   for (auto& b : sim.other_bodies)
     if (auto* r = dynamic_cast<RigidBody<2>*>(b.get())) rb = r;
-  ASSERT_NE(rb, nullptr);
+  if (!rb) ADD_FAILURE() << "no rigid body";
+  if (!rb) return -1.0;
   const Vec<2> P0 = sim.momentum();
   const double E0 = sim.energy().total();
   const double v0 = rb->velocity()[1];
@@ -65,6 +71,20 @@ TEST(ContactPotential, RigidImpactConservesMomentumAndEnergyWithoutPenetration) 
   EXPECT_LT(worst_de, 0.02);
   EXPECT_GT(max_contact, 0.0);
   EXPECT_GT(rb->velocity()[1], v0 + 5.0);  // slowed by at least 5 m/s
+  return min_depth;
+}
+}  // namespace
+
+TEST(ContactPotential, RigidImpactConservesMomentumAndEnergyWithoutPenetration) { rigid_impact(0.0); }
+
+// With the wall particles half a spacing behind the surface (offset 0.5) the particles come
+// about half a spacing (2.5 mm here) nearer the outline, and still none gets inside it.
+TEST(ContactPotential, SurfaceOffsetBringsTheParticlesHalfASpacingNearer) {
+  const double dp = 0.0025;
+  const double d0 = rigid_impact(0.0), d5 = rigid_impact(0.5);
+  std::printf("closest approach: offset 0 %.3f dp, offset 0.5 %.3f dp\n", d0 / dp, d5 / dp);
+  EXPECT_GT(d5, 0.0);
+  EXPECT_NEAR(d0 - d5, 0.5 * dp, 0.15 * dp);
 }
 
 namespace {
@@ -106,7 +126,8 @@ TEST(ContactPotential, BadInputNamesTheKey) {
 
 TEST(ContactPotential, SphBlockOntoFePartConservesMomentum) {
   // An SPH block at 50 m/s onto an FE aluminium plate ([[parts]]): the contact acts on the
-  // part's nodes as external forces, equal and opposite to the particles'.
+  // part's nodes as external forces, equal and opposite to the particles'. The block's volume
+  // starts 1 mm above the plate (its first particles 2.25 mm), so it meets it after 20 us.
   const std::string text = R"(
 [run]
 dimension = 2
@@ -124,7 +145,7 @@ name = "blob"
 material = "al"
 spacing = 0.0025
 velocity = [0.0, -50.0]
-shape = { type = "box", min = [-0.01, 0.025], max = [0.01, 0.045] }
+shape = { type = "box", min = [-0.01, 0.021], max = [0.01, 0.041] }
 [[parts]]
 name = "plate"
 material = "al"

@@ -34,10 +34,12 @@ TEST(ForrestalAxisymmetric, CoarseRunKeepsItsDepthAndSpeedAtFourMilliseconds) {
   const double depth = -(tip0 + proj->center()[1] - y0), speed = -proj->velocity()[1];
   std::printf("29.8 mm axisymmetric, t = %.3f ms: depth %.4f m, speed %.2f m/s, energy error %.2e, %ld cycles\n",
               1e3 * sim.time, depth, speed, sim.energy_error(), sim.cycle);
-  // Reference (this run, 2026-12-17, with the file's density_diffusion = 0.1): 0.697 m and
-  // 94.1 m/s at 4 ms (without the diffusion it was 0.806 m and 145.2 m/s: docs/validation.md).
-  EXPECT_NEAR(depth, 0.697, 0.014);  // 2 %
-  EXPECT_NEAR(speed, 94.1, 5.0);     // 5.3 %
+  // Reference (this run, 2026-12-23, the contact's offset of half a spacing): 0.824 m and
+  // 115.4 m/s at 4 ms. Before the offset it was 0.697 m and 94.1 m/s (the particles held off a
+  // spacing, so the nose acted thicker); without the density diffusion 0.806 m and 145.2 m/s
+  // (docs/validation.md).
+  EXPECT_NEAR(depth, 0.824, 0.016);  // 2 %
+  EXPECT_NEAR(speed, 115.4, 6.0);    // 5.2 %
   EXPECT_LT(std::abs(sim.energy_error()), 2e-3);
 }
 
