@@ -65,3 +65,44 @@ TEST(ForrestalAxisymmetric, EnergyClosesWhileTheNoseErodesParticles) {
   EXPECT_GT(e.eroded, 1e3);  // the case erodes
   EXPECT_LT(worst, 1e-4);
 }
+
+namespace {
+/// Depth of the ogive tip below the original face at the file's end time (m), and the particles.
+std::pair<double, size_t> tip_depth(Params root) {
+  Model<2> model = build_model<2>(root);
+  auto& sim = *model.sim;
+  sim.initialize();
+  const RigidBody<2>* proj = nullptr;
+  for (const auto& b : sim.other_bodies)
+    if ((proj = dynamic_cast<const RigidBody<2>*>(b.get()))) break;
+  if (!proj) return {0.0, 0};
+  const double tip0 = 0.02, y0 = proj->center()[1];
+  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) sim.step();
+  return {-(tip0 + proj->center()[1] - y0), sim.sph->p.n_real};
+}
+}  // namespace
+
+// A graded target (examples/forrestal-axisymmetric-graded.toml, issue 10 item 4): 15 mm
+// particles out to r = 0.21 m and 30 mm outside, against the uniform 15 mm target, to 2 ms.
+// The nose meets only the core by then; the coarse outer body must not change the depth by more
+// than 2 % (measured 2026-12-23 with the file's 10 / 20 mm pair against the uniform 10 mm: 0.4 %
+// at 2 ms, 0.7 % at 4 ms), with about half the particles.
+TEST(ForrestalAxisymmetric, GradedTargetKeepsTheDepthWithHalfTheParticles) {
+  const SourceLoc here{"test override"};
+  Params graded = test::load_example("forrestal-axisymmetric-graded.toml");
+  graded.set_path("run.end_time", 2.0e-3, here);
+  auto& core = *graded.tables("bodies").at(0);
+  auto& outer = *graded.tables("bodies").at(1);
+  core.set("spacing", 0.015, here);
+  outer.set("spacing", 0.03, here);
+  // Both lattices end on r = 0.21 m (14 core columns): no gap between the bodies.
+  test::sub(core, "shape").set("max", std::vector<double>{0.21, 0.0}, here);
+  test::sub(outer, "shape").set("min", std::vector<double>{0.21, -1.52}, here);
+  Params uniform = test::load_example("forrestal-axisymmetric.toml");
+  uniform.set_path("run.end_time", 2.0e-3, here);
+  const auto [dg, ng] = tip_depth(graded);
+  const auto [du, nu] = tip_depth(uniform);
+  std::printf("2 ms: graded %.4f m (%zu particles), uniform 15 mm %.4f m (%zu particles)\n", dg, ng, du, nu);
+  EXPECT_NEAR(dg / du, 1.0, 0.02);
+  EXPECT_LT(static_cast<double>(ng), 0.6 * static_cast<double>(nu));
+}
