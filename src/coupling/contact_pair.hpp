@@ -31,6 +31,15 @@ inline double kernel_second_derivative(const Kernel<D>& kern, double r, double h
   else return s * (-20.0) * t * t * (1.0 - 4.0 * q);                // d/dq[-20 q (1-q)^3]
 }
 
+/// W'(r + off) / r (1/m^(D+2)): the radial factor of a pair's force with the surface offset
+/// `off` (m); W'(r) / r itself without one. With an offset a particle on the node (r = 0) has no
+/// direction to be pushed in: 0 there.
+template <int D>
+inline double offset_grad_over_r(const Kernel<D>& kern, double r, double h, double off) {
+  if (off == 0.0) return kern.grad_over_r(r, h);
+  return r > 0.0 ? kern.grad_over_r(r + off, h) * (r + off) / r : 0.0;
+}
+
 /// |E''(r)| + |E'(r)| / r per unit V_i V_j K, 1/m^2 (with W0 = W(dp, h), n >= 2), for the pair
 /// energy E(r) = (W(r + off, h) / W0)^n: `off` (m, >= 0) is the contact's surface offset
 /// (contact_potential.hpp), the kernel read that much farther than the centres are apart.

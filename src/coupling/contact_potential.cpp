@@ -283,11 +283,7 @@ void ContactPotential<D>::forces(Simulation<D>& sim, double time) {
             const double g = kern.value(r + off, h) / W0;
             const double gn1 = std::pow(g, nexp - 1.0);
             pot = pref * gn1 * g;
-            // dE/dr / r; with an offset W'(r + off) / r (no direction on the node itself).
-            const double gor = off == 0.0 ? kern.grad_over_r(r, h)
-                               : r > 0.0  ? kern.grad_over_r(r + off, h) * (r + off) / r
-                                          : 0.0;
-            F = (-pref * nexp * gn1 / W0 * gor) * xij;  // repulsive
+            F = (-pref * nexp * gn1 / W0 * contact::offset_grad_over_r(kern, r, h, off)) * xij;  // repulsive
             Fi += F;
             // Pair stiffness for the step: radial |E''| and transverse |E'|/r, the larger of its
             // values at r and at 0.8 r (a particle closing in during the step).

@@ -112,9 +112,7 @@ inline RingPair ring_pair(const Kernel<2>& kern, const Vec<2>& xi, const Vec<2>&
       if (!(g > 0.0)) continue;
       const double gn1 = power(g, n - 1.0);
       e += G.w[k] * gn1 * g;
-      if (off > 0.0 && !(rho > 0.0)) continue;  // on the point itself: no direction
-      const double gor = off == 0.0 ? kern.grad_over_r(rho, h) : kern.grad_over_r(rho + off, h) * (rho + off) / rho;
-      const double f = G.w[k] * n * gn1 / W0 * gor;  // d(g^n)/drho / rho
+      const double f = G.w[k] * n * gn1 / W0 * offset_grad_over_r(kern, rho, h, off);  // d(g^n)/drho / rho
       gr += f * dr;
       gz += f * dz;
     }
