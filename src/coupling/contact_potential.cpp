@@ -57,6 +57,7 @@ void ContactPotential<D>::setup(Simulation<D>& sim) {
     if (it == names.end())
       throw InputError(opt_.where, "sph_body", fmt::format("found \"{}\", expected an SPH body defined under [[bodies]]", opt_.sph_body));
     body_ = static_cast<uint16_t>(it - names.begin());
+    sim.sph->evaluate_every_step(body_);  // individual steps: the contact's forces are every step's
     const auto& sph = *sim.sph;
     const auto& p = sph.p;
     h_factor_ = sph.options().h_factor;

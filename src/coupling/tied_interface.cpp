@@ -186,6 +186,7 @@ void TiedInterface<D>::setup(Simulation<D>& sim) {
                        fmt::format("found \"{}\", expected an SPH body defined under [[bodies]]", opt_.sph_body));
     const uint16_t body = static_cast<uint16_t>(bit - names.begin());
     body_ = body;
+    sim.sph->evaluate_every_step(body);  // individual steps: the tie's forces are every step's
     const int part = fe_->part_index(opt_.part);
     if (part < 0) throw InputError(opt_.where, "part", fmt::format("found \"{}\", expected a part defined under [[parts]]", opt_.part));
     ring_ = fe_->axisymmetric() ? 2.0 * std::numbers::pi : 1.0;

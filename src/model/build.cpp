@@ -62,10 +62,11 @@ RunControls read_run(const Params& r) {
   return c;
 }
 
-SphOptions read_sph(const Params* s, bool axisymmetric, double cfl) {
+SphOptions read_sph(const Params* s, bool axisymmetric, const RunControls& run) {
   SphOptions o;
   o.axisymmetric = axisymmetric;
-  o.cfl = cfl;
+  o.cfl = run.cfl;
+  o.dt_growth = run.dt_growth;
   if (!s) return o;
   const std::string k = s->choice("kernel", "cubic", {"cubic", "wendland"});
   o.kernel = k == "cubic" ? KernelType::CubicSpline : KernelType::WendlandC2;
@@ -87,6 +88,7 @@ SphOptions read_sph(const Params* s, bool axisymmetric, double cfl) {
   o.h_min_ratio = s->number_in("h_min_ratio", o.h_min_ratio, 1e-3, 1.0);
   o.h_max_ratio = s->number_in("h_max_ratio", o.h_max_ratio, 1.0, 1e3);
   o.travel_fraction = s->number_in("travel_fraction", o.travel_fraction, 0.0, 10.0);
+  o.individual_steps = s->integer("individual_steps", o.individual_steps, 1, 1024);
   return o;
 }
 
@@ -149,7 +151,7 @@ Model<D> build_model(const Params& scenario) {
   const auto body_tables = root.tables("bodies");
   if (body_tables.empty() && !model.fe && n_rigid == 0)
     root.fail("bodies", "missing; expected at least one [[bodies]] (SPH), [[parts]] (FE) or [[rigid_bodies]] table");
-  const SphOptions sopt = read_sph(root.has("sph") ? &root.table("sph") : nullptr, hdr.axisymmetric, sim.run.cfl);
+  const SphOptions sopt = read_sph(root.has("sph") ? &root.table("sph") : nullptr, hdr.axisymmetric, sim.run);
   // Lattices are aligned to the mirror planes (symmetry, walls, the axis): a cell face on each
   // plane, so the nearest row sits half a spacing from it, as its ghosts need.
   std::array<double, D> align{};

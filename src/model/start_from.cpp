@@ -126,10 +126,14 @@ std::vector<std::string> carry_state(Model<D>& model, const CheckpointFile& f, c
     rd->text("material_names", mnames);
     const auto a_bodies = split_lines(bnames), a_mats = split_lines(mnames);
     Particles<D> a;
-    visit_particles(*rd, a);
+    const bool step_state = secs.find("sph", "a_int") != nullptr;  // format 6 on
+    visit_particles(*rd, a, step_state);
     // Each array was read with its own count: one of another length is a corrupt file
     // (fuzz_checkpoint: a body array shorter than the positions was read past its end).
     a.order_key.resize(a.x.size());  // not stored: set at the next re-sort
+    if (!step_state)  // reset by initialize() in any case
+      for (auto* arr : {&a.de_int, &a.tau, &a.dt_self, &a.dt_hold}) arr->assign(a.x.size(), 0.0);
+    if (!step_state) { a.a_int.assign(a.x.size(), Vec<D>{}); a.wake.assign(a.x.size(), 0); }
     a.for_each_array([&](const auto& v) {
       if (v.size() != a.x.size())
         fail(fmt::format("the SPH particle arrays have different lengths ({} and {})", v.size(), a.x.size()));

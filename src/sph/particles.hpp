@@ -42,6 +42,15 @@ struct Particles {
   std::vector<double> de_visc;       // the artificial viscosity's heating, part of de (J/kg/s; diagnostics)
   std::vector<double> visc_q;        // viscosity switch: alpha_i / alpha_max (1 without a switch)
   std::vector<double> divv_prev;     // viscosity switch: div v of the previous step, 1/s
+  // Individual time steps ([sph] individual_steps; sph/individual_steps.cpp): a particle's pair
+  // sums and material update are evaluated when its own stable step is used up; between
+  // evaluations it moves with the rates of the last one.
+  std::vector<Vec<D>> a_int;         // internal (pair) acceleration of the last evaluation, m/s^2
+  std::vector<double> de_int;        // its de/dt, J/kg/s
+  std::vector<double> tau;           // time since the last evaluation, s
+  std::vector<double> dt_self;       // the particle's own stable step at the last evaluation, s
+  std::vector<double> dt_hold;       // how long its rates may be held: dt_self, limited by its partners', s
+  std::vector<uint8_t> wake;         // 1: a partner's step fell below dt_hold / 2, evaluate at the next step
   std::vector<uint32_t> id;          // stable particle id (output, checksums)
   // Morton code of the particle's cell at the last re-sort: with id, its place in the order of
   // the particles (the order of every pair sum), the same on one rank or many.
@@ -58,6 +67,7 @@ struct Particles {
   void resize(size_t n) {
     x.resize(n); v.resize(n); a.resize(n); vp.resize(n); m.resize(n); h.resize(n); h0.resize(n); eta0.resize(n); eta_w.resize(n); h_next.resize(n);
     drho.resize(n); de.resize(n); order_key.resize(n); L.resize(n); Binv.resize(n, Sym3::identity()); mu_max.resize(n); de_visc.resize(n); visc_q.resize(n, 1.0); divv_prev.resize(n); id.resize(n); material.resize(n);
+    a_int.resize(n); de_int.resize(n); tau.resize(n); dt_self.resize(n); dt_hold.resize(n); wake.resize(n);
     body.resize(n); ghost_source.resize(n); ghost_flip.resize(n); ghost_noslip.resize(n); pt.resize(n);
   }
 
@@ -67,7 +77,7 @@ struct Particles {
   void for_each_array(F&& f) {
     f(x); f(v); f(a); f(vp); f(m); f(h); f(h0); f(eta0); f(eta_w); f(h_next); f(drho); f(de);
     f(L); f(Binv); f(mu_max); f(de_visc); f(visc_q); f(divv_prev); f(id); f(material); f(body);
-    f(order_key);
+    f(order_key); f(a_int); f(de_int); f(tau); f(dt_self); f(dt_hold); f(wake);
     pt.for_each_array(f);
   }
 
@@ -101,6 +111,7 @@ struct Particles {
     };
     apply(x); apply(v); apply(a); apply(vp); apply(m); apply(h); apply(h0); apply(eta0); apply(eta_w); apply(h_next); apply(drho); apply(de);
     apply(L); apply(Binv); apply(mu_max); apply(de_visc); apply(visc_q); apply(divv_prev); apply(id); apply(order_key); apply(material); apply(body);
+    apply(a_int); apply(de_int); apply(tau); apply(dt_self); apply(dt_hold); apply(wake);
     pt.permute(perm);
   }
 };

@@ -6,8 +6,10 @@
 
 namespace bastion {
 
+/// step_state false: without the individual time steps' arrays (a checkpoint of format 5 or
+/// earlier, read by [run] start_from, which starts every particle afresh anyway).
 template <int D>
-void visit_particles(StateVisitor& v, Particles<D>& p) {
+void visit_particles(StateVisitor& v, Particles<D>& p, bool step_state = true) {
   v.value("n_real", p.n_real);
   v.array("x", p.x); v.array("v", p.v); v.array("a", p.a); v.array("vp", p.vp); v.array("m", p.m);
   v.array("h", p.h); v.array("h0", p.h0); v.array("eta0", p.eta0); v.array("eta_w", p.eta_w);
@@ -16,6 +18,10 @@ void visit_particles(StateVisitor& v, Particles<D>& p) {
   v.array("body", p.body); v.array("ghost_source", p.ghost_source); v.array("ghost_flip", p.ghost_flip);
   v.array("ghost_noslip", p.ghost_noslip);
   v.array("de_visc", p.de_visc); v.array("visc_q", p.visc_q); v.array("divv_prev", p.divv_prev);  // viscosity switch
+  if (step_state) {  // individual time steps (sph/individual_steps.cpp)
+    v.array("a_int", p.a_int); v.array("de_int", p.de_int); v.array("tau", p.tau);
+    v.array("dt_self", p.dt_self); v.array("dt_hold", p.dt_hold); v.array("wake", p.wake);
+  }
   visit_point_arrays(v, "pt", p.pt);
 }
 

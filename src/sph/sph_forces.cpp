@@ -22,6 +22,7 @@ void SphSystem<D>::internal_forces(double time) {
       active_[k] = (p.pt.status[k < n ? k : p.ghost_source[k]] & kEroded) ? 0 : 1;
     pair_cache_ok_ = false;
   }
+  if (eval_.size() != n) choose_evaluated(0.0);  // the same guard: everyone evaluated
   if (!pair_cache_ok_) fill_pair_cache();
   // Per point (ghosts included): A_k = S_k B_k^-1 with S = sigma (r sigma axisymmetric), so a
   // pair's stress force is m_j (A_i + A_j) grad W / (eta_i eta_j) (seed Eq. 6 form: A_k / eta_k^2).
@@ -64,6 +65,11 @@ void SphSystem<D>::internal_forces(double time) {
     const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
     const MatD Ai = pk[i].A;
     const bool eroded_i = p.pt.status[i] & kEroded;
+    if (!eval_[i]) {  // held (individual steps): the rates of its last evaluation
+      p.a[i] = p.a_int[i];
+      p.de[i] = p.de_int[i];
+      continue;
+    }
     if (!active_[i]) {  // eroded before this step: no pair forces, no heating (body forces only)
       p.a[i] = Vec<D>{};
       p.de[i] = 0.0;
@@ -138,6 +144,12 @@ void SphSystem<D>::internal_forces(double time) {
     if (!eroded_i) de += stress_power(i);
     p.a[i] = acc;
     p.de[i] = de;
+    if (individual_steps()) {  // the rates now held, and those they replace (hold_rates closes the span)
+      a_old_[i] = p.a_int[i];
+      de_old_[i] = p.de_int[i];
+      p.a_int[i] = acc;
+      p.de_int[i] = de;
+    }
     p.mu_max[i] = mu_max;
     p.de_visc[i] = de_visc;
   }

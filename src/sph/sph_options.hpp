@@ -51,6 +51,14 @@ struct SphOptions {
   /// Smallest eigenvalue allowed for the symmetric part of the correction matrix B (B = I with
   /// full support); below it B is shifted, so |B^-1| <= 1 / correction_floor.
   double correction_floor = 0.1;
+  /// Individual time steps (sph/individual_steps.cpp): a particle's pair sums and material
+  /// update are evaluated only when its own stable step, limited to twice its partners', is
+  /// used up, and at most every this many global steps (1: every particle every step). Between
+  /// evaluations it moves with the rates of its last one.
+  int individual_steps = 1;
+  /// [run] time_step_growth: how much the next global step may grow (a held particle must
+  /// reach its next evaluation within its hold).
+  double dt_growth = 1.1;
 };
 
 /// A mirror plane x[axis] = position; the material lies on the side `side` (+1: x > position).

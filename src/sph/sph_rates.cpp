@@ -48,9 +48,14 @@ void SphSystem<D>::rates(double dt) {
     const size_t src = k < n ? k : p.ghost_source[k];
     active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
   }
+  choose_evaluated(dt);  // individual steps: who is evaluated this step (everyone without them)
   // Owned particles only (distributed: the halo's rates come from their owners).
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
+    if (!eval_[i]) {  // held (individual steps): L and B^-1 of its last evaluation
+      pair_n_[i] = 0;
+      continue;
+    }
     if (!active_[i]) {  // eroded: out of the continuum, no rates (density, energy, h frozen)
       p.L[i] = Mat3{};
       p.Binv[i] = Sym3::identity();
@@ -106,14 +111,16 @@ void SphSystem<D>::rates(double dt) {
   // of volumes and energy stays exact; then density and the next smoothing length advance.
 #pragma omp parallel for schedule(static)
   for (size_t i = own0_; i < own1_; ++i) {
+    if (!eval_[i]) continue;  // held: its density, weights and h stay (h_next = h)
+    const double st = span(i, dt);  // the time this evaluation covers (dt without individual steps)
     p.eta_w[i] = eta(i);
     const double rho = p.pt.rho[i];
     const double div = p.L[i].trace();
     p.drho[i] = -rho * div;
-    if (dt > 0.0) p.pt.rho[i] = rho * std::exp(-dt * div);  // exponential: rho stays > 0
+    if (dt > 0.0) p.pt.rho[i] = rho * std::exp(-st * div);  // exponential: rho stays > 0
     if (!rho_diff_.empty()) {
       p.drho[i] += rho_diff_[i];
-      if (dt > 0.0) p.pt.rho[i] = std::max(p.pt.rho[i] + dt * rho_diff_[i], 0.5 * p.pt.rho[i]);
+      if (dt > 0.0) p.pt.rho[i] = std::max(p.pt.rho[i] + st * rho_diff_[i], 0.5 * p.pt.rho[i]);
     }
     if (!active_[i]) { p.h_next[i] = p.h[i]; continue; }  // L = 0: rho stays, h stays
     // (eta0 / eta)^(1/D): exact forms instead of pow (sqrt is correctly rounded, cbrt within an ulp).
@@ -124,7 +131,8 @@ void SphSystem<D>::rates(double dt) {
     const double cap = body_h_max_.empty() ? opt_.h_max_ratio : body_h_max_[p.body[i]];
     p.h_next[i] = std::clamp(p.h0[i] * ratio, opt_.h_min_ratio * p.h0[i], cap * p.h0[i]);
   }
-  update_viscosity_switch(opt_, n, dt, p.L, p.material, switch_on_, p.h, p.pt.c, active_, p.visc_q, p.divv_prev);
+  update_viscosity_switch(opt_, n, dt, p.L, p.material, switch_on_, p.h, p.pt.c, active_, p.visc_q, p.divv_prev,
+                          individual_steps() && dt > 0.0 ? &eval_ : nullptr, &span_);
 }
 
 template <int D>
@@ -137,7 +145,7 @@ void SphSystem<D>::density_diffusion_rates() {
   const RatesPacked* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
-    if (!active_[i] || !strength_[p.material[i]]) continue;
+    if (!eval_[i] || !active_[i] || !strength_[p.material[i]]) continue;
     const double rhoi = p.pt.rho[i], hi = p.h[i], ci = p.pt.c[i];
     double acc = 0.0;
     for_same_material_pairs(i, [&](uint32_t j, double f) {
@@ -156,6 +164,7 @@ void SphSystem<D>::tension_pressure_average() {
   const RatesPacked* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
+    if (!eval_[i]) continue;  // held: no material update reads it
     const double w0 = pk[i].vol * kernel_.value(0.0, p.h[i]);
     double num = w0 * p.pt.p[i], den = w0;
     for_same_material_pairs(i, [&](uint32_t j, double) {

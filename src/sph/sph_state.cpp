@@ -31,6 +31,8 @@ void SphSystem<D>::visit_state(StateVisitor& v) {
   v.array("as_on", as_on_);
   v.array("active", active_);
   v.value("rebuilds_since_sort", rebuilds_since_sort_);
+  v.value("evaluations", evaluations_);  // individual time steps' counters (the run's report)
+  v.value("particle_steps", particle_steps_);
   nlist_.visit_state(v);
   if (v.loading()) {
     pair_cache_ok_ = false;

@@ -27,6 +27,7 @@ SphSystem<D>::SphSystem(SphOptions opt, std::vector<std::shared_ptr<const Materi
   kernel_.type = opt_.kernel;
   for (const auto& m : materials_) strength_.push_back(m->has_strength() ? 1 : 0);
   for (auto s : strength_) any_art_stress_ |= (s && opt_.art_stress > 0.0);
+  body_every_.assign(body_names_.size(), 0);
   for (auto s : strength_)
     switch_on_.push_back(opt_.viscosity_switch == ViscositySwitch::All ||
                          (opt_.viscosity_switch == ViscositySwitch::Solids && s));
@@ -72,6 +73,9 @@ void SphSystem<D>::initialize(double time) {
     p.h_next[i] = p.h0[i];
     p.eta0[i] = eta(i);
   }
+  // Individual steps: every particle is evaluated at the start (a carried one too).
+  std::fill(p.tau.begin(), p.tau.end(), 0.0);
+  std::fill(p.wake.begin(), p.wake.end(), uint8_t{0});
   own0_ = 0;
   own1_ = p.n_real;
   art_stress_.assign(p.n_real, Sym3{});
@@ -149,6 +153,7 @@ void SphSystem<D>::finish_forces(double dt) {
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) p.h[i] = p.h_next[i];
   for (size_t g = n; g < p.size(); ++g) p.h[g] = p.h[p.ghost_source[g]];
+  hold_rates(dt);  // individual steps (after the interactions' forces: a is whole)
 }
 
 // ---- material update -------------------------------------------------------------------
@@ -156,11 +161,13 @@ void SphSystem<D>::finish_forces(double dt) {
 template <int D>
 void SphSystem<D>::update_materials(double dt, double time) {
   const bool averaged = opt_.tension_average && dt > 0.0;
+  if (eval_.size() != p.n_real) choose_evaluated(0.0);  // a caller that did not run the rates: everyone
   if (averaged) tension_pressure_average();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
+    if (!eval_[i]) continue;  // held (individual steps): its state stays that of its last evaluation
     PointState st = p.pt.gather(i);
-    StepInput in{p.L[i], dt, p.h[i]};
+    StepInput in{p.L[i], span(i, dt), p.h[i]};
     if (averaged) in.p_tension = p_tension_[i];
     if (dt > 0.0) materials_[p.material[i]]->update(st, in);
     else materials_[p.material[i]]->evaluate_eos(st);
@@ -182,6 +189,18 @@ double SphSystem<D>::sound_step(size_t i) const {
 }
 
 template <int D>
+double SphSystem<D>::particle_step(size_t i) const {
+  double dt = sound_step(i);
+  const double amag = norm(p.a[i]);
+  if (amag > 0.0) dt = std::min(dt, opt_.cfl * std::sqrt(p.h[i] / amag));
+  if (opt_.travel_fraction > 0.0) {
+    const double vmag = norm(p.v[i]);
+    if (vmag > 0.0) dt = std::min(dt, opt_.travel_fraction * p.h[i] / vmag);
+  }
+  return dt;
+}
+
+template <int D>
 void SphSystem<D>::stable_dt(StepLimit& limit) const {
   const size_t n = own1_;
   // Threads take contiguous blocks; each keeps its first smallest dt, and the blocks are then
@@ -200,13 +219,7 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
 #pragma omp for schedule(static) nowait
     for (size_t i = own0_; i < n; ++i) {
       if (p.pt.status[i] & kEroded) continue;
-      double dt = sound_step(i);
-      const double amag = norm(p.a[i]);
-      if (amag > 0.0) dt = std::min(dt, opt_.cfl * std::sqrt(p.h[i] / amag));
-      if (opt_.travel_fraction > 0.0) {
-        const double vmag = norm(p.v[i]);
-        if (vmag > 0.0) dt = std::min(dt, opt_.travel_fraction * p.h[i] / vmag);
-      }
+      const double dt = particle_step(i);
       if (dt < tbest) { tbest = dt; twho = i; }
       double& bd = tbody[p.body[i]];
       bd = std::min(bd, dt);

@@ -46,6 +46,16 @@ class SphSystem final : public Body<D> {
   double solid_stable_dt() const;
   /// Particle i's step from its sound speed and viscosity (the CFL part of stable_dt), s.
   double sound_step(size_t i) const;
+  /// Particle i's whole stable step (sound, acceleration, travel), s: stable_dt's per particle.
+  double particle_step(size_t i) const;
+  /// Individual time steps ([sph] individual_steps): the particles of body b are evaluated
+  /// every step (contacts and ties, whose forces assume it, call this at setup).
+  void evaluate_every_step(uint16_t b);
+  bool individual_steps() const { return opt_.individual_steps > 1; }
+  /// Particle evaluations and particle-steps (real, not eroded) since the start: their ratio is
+  /// the share of the work individual steps left to do.
+  uint64_t evaluations() const { return evaluations_; }
+  uint64_t particle_steps() const { return particle_steps_; }
   EnergyReport energy() const override;
   Vec<D> momentum() const override;
   std::string fastest(double& speed) const override;
@@ -153,6 +163,22 @@ class SphSystem final : public Body<D> {
   std::vector<uint8_t> strength_;  // per material: has a strength model
   std::vector<uint8_t> switch_on_; // per material: the viscosity switch acts (sph/viscosity_switch.hpp)
   std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
+  // Individual time steps (sph/individual_steps.cpp). eval_: per real particle, 1 = its sums and
+  // material are evaluated this step (always 1 without individual steps); span_: the time its
+  // evaluation covers (its held time plus this step); a_old_, de_old_: its held rates before it.
+  std::vector<uint8_t> eval_;
+  std::vector<double> span_;
+  std::vector<Vec<D>> a_old_;
+  std::vector<double> de_old_;
+  std::vector<uint8_t> body_every_;  // per body: evaluated every step
+  uint64_t evaluations_ = 0, particle_steps_ = 0;
+  /// Set eval_ and span_ for a step of dt (rates(); dt <= 0: every particle, span 0).
+  void choose_evaluated(double dt);
+  /// After the forces of a step of dt: the held particles' clocks advance; the evaluated ones
+  /// close their step as trapezoidal rule over its whole span, and get their next hold.
+  void hold_rates(double dt);
+  /// The time particle i's evaluation in a step of dt covers, s.
+  double span(size_t i, double dt) const { return individual_steps() && dt > 0.0 ? span_[i] : dt; }
   std::vector<double> rho_diff_;   // per real particle: density diffusion rate, kg/m3/s (delta-SPH)
   std::vector<double> p_tension_;  // per real particle: kernel-averaged pressure, Pa (sph.tension_average)
   bool any_art_stress_ = false;

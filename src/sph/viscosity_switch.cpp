@@ -9,7 +9,8 @@ void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const s
                              const std::vector<uint16_t>& material, const std::vector<uint8_t>& on_material,
                              const std::vector<double>& h, const std::vector<double>& c,
                              const std::vector<uint8_t>& active, std::vector<double>& q,
-                             std::vector<double>& divv_prev) {
+                             std::vector<double>& divv_prev, const std::vector<uint8_t>* evaluated,
+                             const std::vector<double>* span) {
   if (opt.viscosity_switch == ViscositySwitch::None) return;
   const double qmin = opt.alpha > 0.0 ? std::clamp(opt.alpha_min / opt.alpha, 0.0, 1.0) : 1.0;
   const double l = opt.switch_decay;
@@ -24,6 +25,8 @@ void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const s
       continue;
     }
     if (!active[i]) continue;  // eroded: out of the sums, q left as it is
+    if (evaluated && !(*evaluated)[i]) continue;  // held (individual steps)
+    const double dt_i = evaluated ? (*span)[i] : dt;
     // Shear rate: the traceless symmetric part of grad v, tr(S S^T).
     double shear2 = 0.0;
     const double m = divv / 3.0;
@@ -34,14 +37,14 @@ void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const s
       }
     const double d2 = 4.0 * divv * divv;
     const double xi = d2 + shear2 > 0.0 ? d2 / (d2 + shear2) : 0.0;
-    const double ddiv_dt = (divv - divv_prev[i]) / dt;
+    const double ddiv_dt = (divv - divv_prev[i]) / dt_i;
     divv_prev[i] = divv;
     const double A = xi * std::max(-ddiv_dt, 0.0);
     const double hi = h[i], ci = std::max(c[i], 1e-30);
     const double qloc = hi * hi * A / (ci * ci + hi * hi * A);
     double qi = q[i];
     if (qloc >= qi) qi = qloc;
-    else qi = qloc + (qi - qloc) * std::exp(-dt * l * ci / hi);
+    else qi = qloc + (qi - qloc) * std::exp(-dt_i * l * ci / hi);
     q[i] = std::clamp(qi, qmin, 1.0);
   }
 }

@@ -184,6 +184,12 @@ assert len(rows) >= 3 and all(len(r.split(",")) == len(rows[2].split(",")) for r
 PY
 then echo "ok   a rank killed: mpirun exit $rc, $(grep -c . "$tmp/die/glstat.csv") glstat lines and every frame readable"
 else bad "a rank killed (pid ${victim:-none}): exit $rc; $(tail -3 "$tmp/die.log")"; fi
+# Individual time steps run on one rank only: refused on two, naming the key, nothing written.
+ranks 2 "$bin" run "$src/examples/sod.toml" --out "$tmp/indiv" --quiet --set sph.individual_steps=4 > "$tmp/indiv.log" 2>&1
+rc=$?
+if [ $rc -eq 2 ] && grep -q "individual_steps.*one rank only" "$tmp/indiv.log" && [ ! -e "$tmp/indiv" ]; then
+  echo "ok   individual_steps on 2 ranks refused: $(grep -m1 'individual_steps' "$tmp/indiv.log" | cut -c1-100)"
+else bad "individual_steps on 2 ranks: exit $rc, $(head -3 "$tmp/indiv.log")"; fi
 # SIGTERM to mpirun reaches the ranks at different moments: they agree on the cycle to stop at,
 # rank 0 writes the last output and the summary says so.
 "$mpirun" -np 2 "${mpi_opts[@]}" \
