@@ -13,10 +13,10 @@
 // individual steps every result is the same bits).
 //
 // A particle is held while its time since the last evaluation, with this step and a grown next
-// one, stays within its hold: its own stable step (sound, acceleration, travel), at most twice
-// each partner's own step, and at most individual_steps global steps. A held particle whose
-// remaining hold is over twice an evaluated partner's step (a blast reaching it) is woken for
-// the next step. Contacts and ties evaluate their SPH body every step (their forces assume it).
+// one, stays within its hold: its own stable step (sound, acceleration, travel), at most each
+// partner's own step (the pair changes on the faster one's time scale), and at most
+// individual_steps global steps. A held particle whose remaining hold is over an evaluated
+// partner's step (a blast reaching it) is woken for the next step. Contacts and ties evaluate their SPH body every step (their forces assume it).
 // Pair forces are not equal and opposite across the held span, so momentum and energy are
 // conserved to the order of the scheme, not to round-off: docs/validation.md measures both.
 #include <algorithm>
@@ -28,7 +28,10 @@
 namespace bastion {
 
 namespace {
-constexpr double kPartnerRatio = 2.0;  // a particle's hold is at most this times a partner's step
+// A particle's hold is at most this times a partner's own step. Saitoh & Makino allow 4; 2 gave
+// the Sedov blast (2D, 4 steps at most) 9 times the energy error of 1 for 7 % fewer evaluations,
+// and 1 kept case C's peak to the single step's digits (docs/validation.md).
+constexpr double kPartnerRatio = 1.0;
 }  // namespace
 
 template <int D>
@@ -92,7 +95,7 @@ void SphSystem<D>::hold_rates(double dt) {
     p.dt_self[i] = active_[i] ? particle_step(i) : std::numeric_limits<double>::infinity();
   }
   // Their hold, limited by their partners' own steps (this step's pair cache); a held partner
-  // that would stay held past twice this particle's step is woken for the next one.
+  // that would stay held past this particle's step is woken for the next one.
   const uint32_t* const offs = nlist_.offsets().data();
   const double cap = opt_.individual_steps * dt;
 #pragma omp parallel for schedule(dynamic, 256)

@@ -28,8 +28,9 @@ double shock_radius(const SphSystem<D>& sph, bool axisymmetric, double bin) {
 
 template <int D>
 void check_sedov(const std::string& example, double e_total, int nu, double xi0, double tol,
-                 const std::string& kernel = "") {
+                 const std::string& kernel = "", double individual_steps = 1.0) {
   Params root = test::load_example(example);
+  root.set_path("sph.individual_steps", individual_steps, SourceLoc{"test"});
   if (!kernel.empty()) {  // the same blast with another kernel, at a coarser spacing
     if (!root.has("sph")) root.set("sph", std::make_shared<Params>("sph", SourceLoc{"test"}), SourceLoc{"test"});
     test::sub(root, "sph").set("kernel", kernel, SourceLoc{"test"});
@@ -45,8 +46,11 @@ void check_sedov(const std::string& example, double e_total, int nu, double xi0,
   const double dx = sim.sph->p.h0[0] / sim.sph->options().h_factor;
   const double r = shock_radius<D>(*sim.sph, sim.axisymmetric, 0.5 * dx);  // bins finer than the tolerance
   const double err = sim.energy_error();
-  std::printf("%s: shock radius %.4f m, similarity %.4f m (%+.2f%%), energy error %.2e\n", example.c_str(), r, exact,
-              100.0 * (r / exact - 1.0), err);
+  const double share = sim.sph->individual_steps()
+                           ? static_cast<double>(sim.sph->evaluations()) / static_cast<double>(sim.sph->particle_steps())
+                           : 1.0;
+  std::printf("%s: shock radius %.4f m, similarity %.4f m (%+.2f%%), energy error %.2e, %.3f of the particle-steps "
+              "evaluated\n", example.c_str(), r, exact, 100.0 * (r / exact - 1.0), err, share);
   EXPECT_NEAR(r / exact, 1.0, tol);
   EXPECT_LT(std::abs(err), 0.005);
 }
@@ -54,5 +58,7 @@ void check_sedov(const std::string& example, double e_total, int nu, double xi0,
 
 TEST(Sedov, Planar2DCylindrical) { check_sedov<2>("sedov-2d.toml", 1.0, 2, 1.004, 0.03); }
 TEST(Sedov, Planar2DWendlandKernel) { check_sedov<2>("sedov-2d.toml", 1.0, 2, 1.004, 0.03, "wendland"); }
+// Individual time steps (sph/individual_steps.cpp): the gas ahead of the shock is held.
+TEST(Sedov, Planar2DIndividualSteps) { check_sedov<2>("sedov-2d.toml", 1.0, 2, 1.004, 0.03, "", 4.0); }
 TEST(Sedov, Axisymmetric2DSpherical) { check_sedov<2>("sedov-axisymmetric.toml", 0.851072, 3, 1.0328, 0.03); }
 TEST(Sedov, Coarse3DSpherical) { check_sedov<3>("sedov-3d.toml", 0.851072, 3, 1.0328, 0.05); }

@@ -10,11 +10,12 @@
 using namespace bastion;
 
 namespace {
-uint64_t run_checksum(int threads) {
+uint64_t run_checksum(int threads, double individual_steps = 1.0, double* evaluated = nullptr) {
   omp_set_num_threads(threads);
   Params root = test::load_example("sedov-2d.toml");
   test::set_all_bodies(root, "spacing", 0.02);
   test::set_number(test::sub(root, "run"), "end_time", 0.05);
+  root.set_path("sph.individual_steps", individual_steps, SourceLoc{"test override"});
   Model<2> model = build_model<2>(root);
   auto& sim = *model.sim;
   sim.initialize();
@@ -33,6 +34,7 @@ uint64_t run_checksum(int threads) {
     mix(p.pt.rho[k]); mix(p.pt.e[k]); mix(p.h[k]);
   }
   mix(sim.time);
+  if (evaluated) *evaluated = static_cast<double>(sim.sph->evaluations()) / static_cast<double>(sim.sph->particle_steps());
   return h;
 }
 }  // namespace
@@ -41,4 +43,15 @@ TEST(Threads, OneAndTwoThreadsBitIdentical) {
   const uint64_t a = run_checksum(1), b = run_checksum(2);
   std::printf("checksums: 1 thread %016llx, 2 threads %016llx\n", (unsigned long long)a, (unsigned long long)b);
   EXPECT_EQ(a, b);
+}
+
+// Individual time steps (sph/individual_steps.cpp): who is held is decided per particle from its
+// own data, and the wake-ups are idempotent stores, so the threads change no bit either.
+TEST(Threads, OneAndTwoThreadsBitIdenticalWithIndividualSteps) {
+  double share = 1.0;
+  const uint64_t a = run_checksum(1, 8.0, &share), b = run_checksum(2, 8.0);
+  std::printf("individual steps: checksums 1 thread %016llx, 2 threads %016llx, %.3f of the particle-steps "
+              "evaluated\n", (unsigned long long)a, (unsigned long long)b, share);
+  EXPECT_EQ(a, b);
+  EXPECT_LT(share, 0.9);  // the gas at rest ahead of the blast is held
 }
