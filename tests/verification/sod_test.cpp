@@ -7,14 +7,12 @@
 
 #include "support/harness.hpp"
 #include "support/riemann.hpp"
+#include "support/sod_errors.hpp"
 
 using namespace bastion;
 
 namespace {
-struct SodResult {
-  double l1_rho = 0, l1_u = 0, l1_p = 0;
-  double plateau_p = 0, plateau_u = 0, plateau_rho_l = 0, plateau_rho_r = 0;
-};
+using SodResult = test::SodErrors;
 
 SodResult run_sod(int n_particles) {
   Params root = test::load_example("sod.toml");
@@ -27,28 +25,7 @@ SodResult run_sod(int n_particles) {
   auto& sim = *model.sim;
   sim.initialize();
   sim.advance_to(0.2);
-  const test::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
-  const auto& p = sim.sph->p;
-  SodResult r;
-  size_t n = 0, np = 0, nl = 0, nr = 0;
-  for (size_t i = 0; i < p.n_real; ++i) {
-    const double x = p.x[i][0];
-    if (x < 0.1 || x > 0.9) continue;  // away from the walls
-    const auto ex = exact.sample((x - 0.5) / 0.2);
-    r.l1_rho += std::abs(p.pt.rho[i] - ex.rho);
-    r.l1_u += std::abs(p.v[i][0] - ex.u);
-    r.l1_p += std::abs(p.pt.p[i] - ex.p);
-    ++n;
-    // Plateaus, well inside each region (tail 0.4859, contact 0.6855, shock 0.8504).
-    // Pressure and velocity plateau on both sides of the contact, leaving out +-0.03 around it
-    // (the contact "blip" of SPH is reported by the L1 norms, not by the plateau value).
-    if ((x > 0.53 && x < 0.655) || (x > 0.715 && x < 0.82)) { r.plateau_p += p.pt.p[i]; r.plateau_u += p.v[i][0]; ++np; }
-    if (x > 0.53 && x < 0.65) { r.plateau_rho_l += p.pt.rho[i]; ++nl; }
-    if (x > 0.72 && x < 0.82) { r.plateau_rho_r += p.pt.rho[i]; ++nr; }
-  }
-  r.l1_rho /= n; r.l1_u /= n; r.l1_p /= n;
-  r.plateau_p /= np; r.plateau_u /= np; r.plateau_rho_l /= nl; r.plateau_rho_r /= nr;
-  return r;
+  return test::sod_errors(sim.sph->p, 0.2);
 }
 }  // namespace
 

@@ -13,7 +13,7 @@
 #include "io/checkpoint.hpp"
 #include "sph/sph_system.hpp"
 #include "support/harness.hpp"
-#include "support/riemann.hpp"
+#include "support/sod_errors.hpp"
 
 using namespace bastion;
 
@@ -37,22 +37,11 @@ SodRun run_sod(int individual_steps) {
   auto& sim = *model.sim;
   sim.initialize();
   sim.advance_to(0.2);
-  const test::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
-  const auto& p = sim.sph->p;
+  const test::SodErrors e = test::sod_errors(sim.sph->p, 0.2);
   SodRun r;
-  size_t n = 0, np = 0;
-  for (size_t i = 0; i < p.n_real; ++i) {
-    const double x = p.x[i][0];
-    if (x < 0.1 || x > 0.9) continue;  // away from the walls
-    const auto ex = exact.sample((x - 0.5) / 0.2);
-    r.l1_rho += std::abs(p.pt.rho[i] - ex.rho);
-    r.l1_u += std::abs(p.v[i][0] - ex.u);
-    ++n;
-    if ((x > 0.53 && x < 0.655) || (x > 0.715 && x < 0.82)) { r.plateau_p += p.pt.p[i]; ++np; }
-  }
-  r.l1_rho /= n;
-  r.l1_u /= n;
-  r.plateau_p /= np;
+  r.l1_rho = e.l1_rho;
+  r.l1_u = e.l1_u;
+  r.plateau_p = e.plateau_p;
   r.energy_error = sim.energy_error();
   r.evaluations = sim.sph->evaluations();
   r.particle_steps = sim.sph->particle_steps();
