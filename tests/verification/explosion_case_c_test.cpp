@@ -4,7 +4,7 @@
 // (on the axis, 5 m above the bottom face, 3.5 m below the charge) and when it comes, against
 // what this run gave when the file went in (docs/validation.md), and the energy error. A
 // regression reference, not the seed's 2.84 m/s (its 150 mm / 50 mm model; ours at 0.25 m is
-// in the docs beside it).
+// in the docs beside it). The second test runs the same with individual time steps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,5 +33,31 @@ TEST(ExplosionCaseC, CoarseRunKeepsItsTargetPointPeak) {
               "energy error %.2e\n", 1e3 * sim.time, sim.cycle, peak, 1e3 * t_peak, sim.energy_error());
   EXPECT_NEAR(peak / -2.855, 1.0, 0.05);  // m/s, downward: the charge is above the point
   EXPECT_NEAR(t_peak, 1.869e-3, 1e-4);   // s
+  EXPECT_LT(std::abs(sim.energy_error()), 5e-3);
+}
+
+// Individual time steps (sph/individual_steps.cpp, issue 12 item 7: the charge's small particles
+// no longer hold the whole dam to their step): the peak within 2 % of the single step's above.
+TEST(ExplosionCaseC, IndividualStepsKeepThePeakWithinTwoPercent) {
+  Params root = test::load_example("seed001/explosion-case-c.toml");
+  root.set_path("run.end_time", 2.2e-3, SourceLoc{"test override"});
+  root.set_path("sph.individual_steps", 4.0, SourceLoc{"test override"});
+  Model<3> model = build_model<3>(root);
+  auto& sim = *model.sim;
+  sim.initialize();
+  double peak = 0.0, t_peak = 0.0;
+  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) {
+    sim.step();
+    const double vy = model.gauges[0].sample(*sim.sph)[3];
+    if (std::abs(vy) > std::abs(peak)) { peak = vy; t_peak = sim.time; }
+  }
+  const double share = static_cast<double>(sim.sph->evaluations()) / static_cast<double>(sim.sph->particle_steps());
+  std::printf("case C, 0.25 m / 0.1 m, individual steps, to %.2f ms (%ld cycles): peak vy %.4f m/s at %.3f ms, "
+              "energy error %.2e, %.3f of the particle-steps evaluated\n",
+              1e3 * sim.time, sim.cycle, peak, 1e3 * t_peak, sim.energy_error(), share);
+  // The single step's peak: explosion_case_c_test (-2.855 m/s at 1.869 ms).
+  EXPECT_NEAR(peak / -2.855, 1.0, 0.02);
+  EXPECT_NEAR(t_peak, 1.869e-3, 1e-4);
+  EXPECT_LT(share, 0.9);
   EXPECT_LT(std::abs(sim.energy_error()), 5e-3);
 }

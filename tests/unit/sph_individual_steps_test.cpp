@@ -3,8 +3,7 @@
 //  - Sod's tube with equal-mass particles (the right state's 8 times coarser): the same accuracy
 //    against the exact Riemann solution as every particle every step, energy kept, less work.
 //  - A checkpoint taken while particles are held restores bit for bit (the held state is in it).
-//  - The dam head's case C at its coarse particles: the target point's peak within 2 % of the
-//    single step's (issue 12 item 7: "without changing the answer beyond 2 %"), less work.
+// Case C with individual steps: tests/verification/explosion_case_c_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,26 +102,3 @@ TEST(IndividualSteps, HeldStateRestoresBitForBit) {
   EXPECT_EQ(a.sim->sph->evaluations(), b.sim->sph->evaluations());
 }
 
-TEST(IndividualSteps, CaseCPeakWithinTwoPercentOfTheSingleStep) {
-  Params root = test::load_example("seed001/explosion-case-c.toml");
-  root.set_path("run.end_time", 2.2e-3, kHere);
-  root.set_path("sph.individual_steps", 4.0, kHere);
-  Model<3> model = build_model<3>(root);
-  auto& sim = *model.sim;
-  sim.initialize();
-  double peak = 0.0, t_peak = 0.0;
-  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) {
-    sim.step();
-    const double vy = model.gauges[0].sample(*sim.sph)[3];
-    if (std::abs(vy) > std::abs(peak)) { peak = vy; t_peak = sim.time; }
-  }
-  const double share = static_cast<double>(sim.sph->evaluations()) / static_cast<double>(sim.sph->particle_steps());
-  std::printf("case C, 0.25 m / 0.1 m, individual steps, to %.2f ms (%ld cycles): peak vy %.4f m/s at %.3f ms, "
-              "energy error %.2e, %.3f of the particle-steps evaluated\n",
-              1e3 * sim.time, sim.cycle, peak, 1e3 * t_peak, sim.energy_error(), share);
-  // The single step's peak: explosion_case_c_test (-2.855 m/s at 1.869 ms).
-  EXPECT_NEAR(peak / -2.855, 1.0, 0.02);
-  EXPECT_NEAR(t_peak, 1.869e-3, 1e-4);
-  EXPECT_LT(share, 0.9);
-  EXPECT_LT(std::abs(sim.energy_error()), 5e-3);
-}
