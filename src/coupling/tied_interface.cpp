@@ -186,7 +186,6 @@ void TiedInterface<D>::setup(Simulation<D>& sim) {
                        fmt::format("found \"{}\", expected an SPH body defined under [[bodies]]", opt_.sph_body));
     const uint16_t body = static_cast<uint16_t>(bit - names.begin());
     body_ = body;
-    sim.sph->evaluate_every_step(body);  // individual steps: the tie's forces are every step's
     const int part = fe_->part_index(opt_.part);
     if (part < 0) throw InputError(opt_.where, "part", fmt::format("found \"{}\", expected a part defined under [[parts]]", opt_.part));
     ring_ = fe_->axisymmetric() ? 2.0 * std::numbers::pi : 1.0;
@@ -329,6 +328,11 @@ void TiedInterface<D>::setup(Simulation<D>& sim) {
                                    name(), opt_.sph_body, opt_.part, max_tol,
                                    opt_.face_set.empty() ? std::string("boundary faces") : "face set " + opt_.face_set));
 
+    {  // individual time steps: the bound particles' forces go to the nodes every step
+      std::vector<uint32_t> ids;
+      for (const auto& bd : bind_) ids.push_back(bd.id);
+      sim.sph->evaluate_every_step(ids);
+    }
     // Distinct nodes and the lumped particle masses on them (node units: per radian axisymmetric).
     slot_.assign(fe_->nodes.size(), -1);
     nodes_.clear();

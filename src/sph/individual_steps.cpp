@@ -41,6 +41,14 @@ void SphSystem<D>::evaluate_every_step(uint16_t b) {
 }
 
 template <int D>
+void SphSystem<D>::evaluate_every_step(const std::vector<uint32_t>& ids) {
+  for (uint32_t id : ids) {
+    if (id >= id_every_.size()) id_every_.resize(static_cast<size_t>(id) + 1, 0);
+    id_every_[id] = 1;
+  }
+}
+
+template <int D>
 void SphSystem<D>::choose_evaluated(double dt) {
   const size_t n = p.n_real;
   eval_.resize(n);
@@ -65,7 +73,9 @@ void SphSystem<D>::choose_evaluated(double dt) {
     bool e = true;
     if (active_[i]) {
       ++act;
-      e = body_every_[p.body[i]] || p.wake[i] || !(p.tau[i] + ahead <= p.dt_hold[i]);
+      const uint32_t id = p.id[i];
+      e = body_every_[p.body[i]] || (id < id_every_.size() && id_every_[id]) || p.wake[i] ||
+          !(p.tau[i] + ahead <= p.dt_hold[i]);
       ev += e ? 1 : 0;
     }
     eval_[i] = e ? 1 : 0;
@@ -116,6 +126,7 @@ void SphSystem<D>::hold_rates(double dt) {
 
 #define BASTION_SPH_INDIVIDUAL(D)                             \
   template void SphSystem<D>::evaluate_every_step(uint16_t); \
+  template void SphSystem<D>::evaluate_every_step(const std::vector<uint32_t>&); \
   template void SphSystem<D>::choose_evaluated(double);      \
   template void SphSystem<D>::hold_rates(double);
 BASTION_SPH_INDIVIDUAL(1)

@@ -49,8 +49,11 @@ class SphSystem final : public Body<D> {
   /// Particle i's whole stable step (sound, acceleration, travel), s: stable_dt's per particle.
   double particle_step(size_t i) const;
   /// Individual time steps ([sph] individual_steps): the particles of body b are evaluated
-  /// every step (contacts and ties, whose forces assume it, call this at setup).
+  /// every step (a contact, whose forces assume it and whose pairs change, calls this at setup).
   void evaluate_every_step(uint16_t b);
+  /// The same for the particles of these stable ids (a tie's bound particles: the tie hands
+  /// their internal force to the FE nodes every step).
+  void evaluate_every_step(const std::vector<uint32_t>& ids);
   bool individual_steps() const { return opt_.individual_steps > 1; }
   /// Particle evaluations and particle-steps (real, not eroded) since the start: their ratio is
   /// the share of the work individual steps left to do.
@@ -171,6 +174,7 @@ class SphSystem final : public Body<D> {
   std::vector<Vec<D>> a_old_;
   std::vector<double> de_old_;
   std::vector<uint8_t> body_every_;  // per body: evaluated every step
+  std::vector<uint8_t> id_every_;    // per stable particle id: evaluated every step (empty: none)
   uint64_t evaluations_ = 0, particle_steps_ = 0;
   /// Set eval_ and span_ for a step of dt (rates(); dt <= 0: every particle, span 0).
   void choose_evaluated(double dt);
