@@ -440,6 +440,9 @@ int check_dim(const Params& root, const std::string& path, const std::vector<std
                                        : (probe.estimate.fitted ? "" : ", held"));
   if (!probe.stopped.empty()) fmt::print("warning: the probe stopped: {}\n", probe.stopped);
   for (const auto& l : step_report_lines(sim.step_report, "the probe")) fmt::print("{}\n", l);
+  if (sim.sph && sim.sph->individual_steps() && probe.cycles > 0)
+    fmt::print("{} in the probe\n", individual_steps_line(sim.sph->options().individual_steps, sim.sph->evaluations(),
+                                                          sim.sph->particle_steps()));
   const double T = sim.run.end_time, oi = sim.run.output_interval, hi = sim.run.history_interval;
   const double frames = 1.0 + (oi > 0.0 ? std::floor(T / oi + 1e-9) : 1.0);
   const double rows = 1.0 + std::min(cycles, hi > 0.0 ? std::ceil(T / hi) : cycles) + frames;

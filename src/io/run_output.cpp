@@ -455,15 +455,10 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   j["rigid_bodies"] = rigid_.summary();
   for (const auto& l : step_report_lines(sim.step_report, "this run")) listing_.line(l);
   j["time_step"] = step_report_json(sim.step_report);
-  if (sim.sph && sim.sph->individual_steps()) {
-    // Individual time steps: the share of the SPH pair sums and material updates done.
-    const uint64_t ev = sim.sph->evaluations(), ps = sim.sph->particle_steps();
-    const double share = ps > 0 ? static_cast<double>(ev) / static_cast<double>(ps) : 1.0;
-    listing_.line(fmt::format("individual time steps (at most {} steps held): {} particle evaluations in {} "
-                              "particle-steps ({:.1f} %, x{:.2f} fewer)",
-                              sim.sph->options().individual_steps, ev, ps, 100.0 * share, share > 0.0 ? 1.0 / share : 1.0));
-    j["individual_steps"] = {{"limit", sim.sph->options().individual_steps}, {"evaluations", ev},
-                             {"particle_steps", ps}, {"share", share}};
+  if (sim.sph && sim.sph->individual_steps()) {  // the share of the SPH sums and material updates done
+    const int n = sim.sph->options().individual_steps;
+    listing_.line(individual_steps_line(n, sim.sph->evaluations(), sim.sph->particle_steps()));
+    j["individual_steps"] = individual_steps_json(n, sim.sph->evaluations(), sim.sph->particle_steps());
   }
   if constexpr (D == 2) {
     if (model_.crater && sim.sph) j["crater"] = crater_report(model_.crater->measure(sim.sph->p), listing_);

@@ -46,4 +46,19 @@ nlohmann::json step_report_json(const StepReport& r) {
   return nlohmann::json{{"cycles", r.cycles()}, {"parts", parts}};
 }
 
+namespace {
+double evaluated_share(uint64_t ev, uint64_t ps) { return ps > 0 ? static_cast<double>(ev) / static_cast<double>(ps) : 1.0; }
+}  // namespace
+
+std::string individual_steps_line(int limit, uint64_t ev, uint64_t ps) {
+  const double share = evaluated_share(ev, ps);
+  return fmt::format("individual time steps (at most {} steps held): {} particle evaluations in {} particle-steps "
+                     "({:.1f} %, x{:.2f} fewer)",
+                     limit, ev, ps, 100.0 * share, share > 0.0 ? 1.0 / share : 1.0);
+}
+
+nlohmann::json individual_steps_json(int limit, uint64_t ev, uint64_t ps) {
+  return {{"limit", limit}, {"evaluations", ev}, {"particle_steps", ps}, {"share", evaluated_share(ev, ps)}};
+}
+
 }  // namespace bastion

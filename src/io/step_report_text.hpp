@@ -3,6 +3,7 @@
 // "time_step" object; `bastion check` prints the lines for its probe.
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,5 +15,9 @@ namespace bastion {
 /// ("this run", "the probe").
 std::vector<std::string> step_report_lines(const StepReport& r, const std::string& what);
 nlohmann::json step_report_json(const StepReport& r);
+/// Individual time steps ([sph] individual_steps = limit): the share of the SPH particle-steps
+/// evaluated, as a listing line and as summary.json's "individual_steps".
+std::string individual_steps_line(int limit, uint64_t evaluations, uint64_t particle_steps);
+nlohmann::json individual_steps_json(int limit, uint64_t evaluations, uint64_t particle_steps);
 
 }  // namespace bastion

@@ -24,5 +24,16 @@ grep -q "^warning: 1401 frames" "$tmp/many" && echo "ok   $(grep '^warning' "$tm
 "$bin" check "$src/examples/elastic-bar.toml" > "$tmp/few"
 grep -q "^estimated output: 8 frames x" "$tmp/few" && ! grep -q "^warning" "$tmp/few" && echo "ok   $(grep '^estimated output' "$tmp/few")" ||
   { bad "example's own output"; cat "$tmp/few"; }
+# Individual time steps: the probe and the run report the share of particle-steps evaluated.
+"$bin" check "$src/examples/sod.toml" --set sph.individual_steps=8 > "$tmp/indiv"
+grep -qE "^individual time steps \(at most 8 steps held\): [0-9]+ particle evaluations in [0-9]+ particle-steps .* in the probe$" "$tmp/indiv" &&
+  echo "ok   $(grep '^individual' "$tmp/indiv")" || { bad "check: no individual steps line"; cat "$tmp/indiv"; }
+"$bin" run "$src/examples/sod.toml" --out "$tmp/sod8" --quiet --set sph.individual_steps=8 > /dev/null || bad "run sod8"
+/usr/bin/python3 - "$tmp/sod8/summary.json" <<'PY' && echo "ok   summary.json individual_steps" || bad "summary.json individual_steps"
+import json, sys
+s = json.load(open(sys.argv[1]))["individual_steps"]
+assert s["limit"] == 8 and 0 < s["evaluations"] < s["particle_steps"] and abs(s["share"] - s["evaluations"] / s["particle_steps"]) < 1e-12, s
+PY
+rm -rf "$tmp/indiv" "$tmp/sod8"
 [ -z "$(ls "$tmp" | grep -v '^many$\|^few$\|^sod$\|^tnt-slab$')" ] || bad "check wrote $(ls "$tmp")"
 exit $fail
