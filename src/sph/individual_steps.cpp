@@ -6,8 +6,8 @@
 // L99). Between evaluations a particle is kicked and drifted every global step with the rates
 // of its last evaluation (its internal acceleration and heating held, interactions and gravity
 // added fresh); its density, stress and smoothing length stay those of that evaluation, which
-// partners read. An evaluation covers the whole held span: density, viscosity switch and
-// material advance over it, and the velocity and energy close it by the trapezoidal rule,
+// partners read. An evaluation covers the whole held span: density, viscosity switch (its
+// source read as this step's change, sph/viscosity_switch.cpp) and material advance over it, and the velocity and energy close it by the trapezoidal rule,
 // v += (span - dt) / 2 (a_new - a_old), so that over the span v gains span (a_old + a_new) / 2,
 // as the single step's kick-drift-kick would give (with span = dt nothing changes: without
 // individual steps every result is the same bits).
@@ -16,7 +16,8 @@
 // one, stays within its hold: its own stable step (sound, acceleration, travel), at most each
 // partner's own step (the pair changes on the faster one's time scale), and at most
 // individual_steps global steps. A held particle whose remaining hold is over an evaluated
-// partner's step (a blast reaching it) is woken for the next step. Contacts and ties evaluate their SPH body every step (their forces assume it).
+// partner's step (a blast reaching it) is woken for the next step. A contact evaluates its SPH
+// body every step, a tie its bound particles (their forces assume it).
 // Pair forces are not equal and opposite across the held span, so momentum and energy are
 // conserved to the order of the scheme, not to round-off: docs/validation.md measures both.
 #include <algorithm>
