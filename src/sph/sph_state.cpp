@@ -37,7 +37,8 @@ void SphSystem<D>::visit_state(StateVisitor& v) {
   if (v.loading()) {
     pair_cache_ok_ = false;
     const size_t n = p.size();
-    for (auto sz : {p.v.size(), p.a.size(), p.h.size(), p.m.size(), p.id.size(), p.pt.size()})
+    for (auto sz : {p.v.size(), p.a.size(), p.h.size(), p.m.size(), p.id.size(), p.pt.size(), p.a_int.size(),
+                    p.de_int.size(), p.tau.size(), p.dt_self.size(), p.dt_hold.size(), p.wake.size()})
       if (sz != n || p.n_real > n) throw std::runtime_error("SPH arrays of different lengths");
     for (auto mat : p.material)
       if (mat >= materials_.size()) throw std::runtime_error("SPH material index out of range");
