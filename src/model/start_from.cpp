@@ -131,9 +131,11 @@ std::vector<std::string> carry_state(Model<D>& model, const CheckpointFile& f, c
     // Each array was read with its own count: one of another length is a corrupt file
     // (fuzz_checkpoint: a body array shorter than the positions was read past its end).
     a.order_key.resize(a.x.size());  // not stored: set at the next re-sort
-    if (!step_state)  // reset by initialize() in any case
+    if (!step_state) {  // an older file: the held state starts afresh (initialize() resets it anyway)
       for (auto* arr : {&a.de_int, &a.tau, &a.dt_self, &a.dt_hold}) arr->assign(a.x.size(), 0.0);
-    if (!step_state) { a.a_int.assign(a.x.size(), Vec<D>{}); a.wake.assign(a.x.size(), 0); }
+      a.a_int.assign(a.x.size(), Vec<D>{});
+      a.wake.assign(a.x.size(), 0);
+    }
     a.for_each_array([&](const auto& v) {
       if (v.size() != a.x.size())
         fail(fmt::format("the SPH particle arrays have different lengths ({} and {})", v.size(), a.x.size()));

@@ -7,8 +7,8 @@
 // of its last evaluation (its internal acceleration and heating held, interactions and gravity
 // added fresh); its density, stress and smoothing length stay those of that evaluation, which
 // partners read. An evaluation covers the whole held span: density, viscosity switch (its
-// source read as this step's change, sph/viscosity_switch.cpp) and material advance over it, and the velocity and energy close it by the trapezoidal rule,
-// v += (span - dt) / 2 (a_new - a_old), so that over the span v gains span (a_old + a_new) / 2,
+// source read as this step's change, sph/viscosity_switch.cpp) and material advance over it,
+// and the velocity and energy close it by the trapezoidal rule, v += (span - dt) / 2 (a_new - a_old), so that over the span v gains span (a_old + a_new) / 2,
 // as the single step's kick-drift-kick would give (with span = dt nothing changes: without
 // individual steps every result is the same bits).
 //
@@ -37,8 +37,7 @@ constexpr double kPartnerRatio = 1.0;
 
 template <int D>
 void SphSystem<D>::evaluate_every_step(uint16_t b) {
-  if (body_every_.size() < body_names_.size()) body_every_.resize(body_names_.size(), 0);
-  if (b < body_every_.size()) body_every_[b] = 1;
+  if (b < body_every_.size()) body_every_[b] = 1;  // sized per body at construction
 }
 
 template <int D>
@@ -52,13 +51,15 @@ void SphSystem<D>::evaluate_every_step(const std::vector<uint32_t>& ids) {
 template <int D>
 void SphSystem<D>::choose_evaluated(double dt) {
   const size_t n = p.n_real;
-  eval_.resize(n);
-  if (individual_steps()) {
-    span_.resize(n);
-    a_old_.resize(n);
-    de_old_.resize(n);
+  if (!individual_steps()) {  // everyone, every step: only a new particle count writes the flags
+    if (eval_.size() != n) eval_.assign(n, 1);
+    return;
   }
-  if (!individual_steps() || dt <= 0.0) {
+  eval_.resize(n);
+  span_.resize(n);
+  a_old_.resize(n);
+  de_old_.resize(n);
+  if (dt <= 0.0) {
     std::fill(eval_.begin(), eval_.end(), uint8_t{1});
     return;
   }

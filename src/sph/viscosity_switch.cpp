@@ -39,7 +39,7 @@ void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const s
     const double xi = d2 + shear2 > 0.0 ? d2 / (d2 + shear2) : 0.0;
     // Held (individual steps): the change over the span is taken as this step's, as a single
     // step would see the shock that woke the particle (the span's mean rate would weaken the
-    // switch where it must act: the buried charge's mound rose 4 % higher, docs/validation.md).
+    // switch where it must act: the crater's mound rose 4 % higher, docs/validation.md).
     const double ddiv_dt = (divv - divv_prev[i]) / dt;
     divv_prev[i] = divv;
     const double A = xi * std::max(-ddiv_dt, 0.0);

@@ -34,7 +34,8 @@ namespace bastion {
 /// L: velocity gradients of this step's rates pass; h: smoothing lengths (m); c: sound speeds
 /// (m/s); active: 0 for eroded particles (their q is left); on_material[material[i]]: 1 where the
 /// switch acts (others keep q = 1); q, divv_prev: the switch's state. Individual steps:
-/// evaluated[i] = 0 leaves particle i as it is, and (*span)[i] is the time its step covers.
+/// evaluated[i] = 0 leaves particle i as it is, and (*span)[i] is the time its step covers (the
+/// decay runs over it; the source reads the change of div v as this step's, dt).
 void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const std::vector<Mat3>& L,
                              const std::vector<uint16_t>& material, const std::vector<uint8_t>& on_material,
                              const std::vector<double>& h, const std::vector<double>& c,
