@@ -10,6 +10,7 @@
 // it is a function of the exact value alone, so equal sums give equal bits. Infinities and NaN
 // are kept aside (any NaN, or +inf with -inf, gives NaN), as an ordinary sum would give them.
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -21,18 +22,22 @@ class ExactSum {
   static constexpr int kBias = 1127;  // bit 0 of limb 0 weighs 2^-kBias
 
   void add(double x) {
-    if (x == 0.0) return;
-    if (!std::isfinite(x)) {
-      special_ |= std::isnan(x) ? kNaN : (x > 0.0 ? kPosInf : kNegInf);
+    // The exponent and the 53-bit significand straight from the bits (frexp/ldexp were a
+    // quarter of an FE energy pass): x = (-1)^s m 2^(E - 1075), m = 1.f 2^52 for normal x
+    // (E >= 1), m = f for subnormal x (as if E = 1).
+    const uint64_t bits = std::bit_cast<uint64_t>(x);
+    const int ex = static_cast<int>((bits >> 52) & 0x7ff);
+    uint64_t m = bits & ((uint64_t{1} << 52) - 1);
+    if (ex == 0x7ff) {
+      special_ |= m != 0 ? kNaN : ((bits >> 63) ? kNegInf : kPosInf);
       return;
     }
-    int e = 0;
-    const double f = std::frexp(x, &e);                      // x = f 2^e, 0.5 <= |f| < 1
-    const int64_t m = static_cast<int64_t>(std::ldexp(f, 53));  // exact: |m| < 2^53
-    const int pos = e - 53 + kBias;                           // weight of m's bit 0
-    const unsigned __int128 mag = static_cast<unsigned __int128>(m < 0 ? -m : m) << (pos % 32);
+    if (ex == 0 && m == 0) return;  // +-0
+    if (ex != 0) m |= uint64_t{1} << 52;
+    const int pos = (ex != 0 ? ex : 1) - 1075 + kBias;  // weight of m's bit 0: 53 .. 2098
+    const unsigned __int128 mag = static_cast<unsigned __int128>(m) << (pos % 32);
     const int k = pos / 32;
-    const int64_t sign = m < 0 ? -1 : 1;
+    const int64_t sign = (bits >> 63) ? -1 : 1;
     limb[k] += sign * static_cast<int64_t>(static_cast<uint64_t>(mag) & 0xffffffffu);
     limb[k + 1] += sign * static_cast<int64_t>(static_cast<uint64_t>(mag >> 32) & 0xffffffffu);
     limb[k + 2] += sign * static_cast<int64_t>(static_cast<uint64_t>(mag >> 64));

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "fem/fe_body_detail.hpp"
+#include "fem/fe_geometry_cache.hpp"
 #include "fem/fe_kernels.hpp"
 #include "solver/bad_points.hpp"
 
@@ -250,9 +251,12 @@ void FeBody<D>::rates(double dt) {
     const size_t lo = own_begin(bi), hi = own_end(bi);  // this rank's elements (all on one rank)
     const int* conn = b.conn.data();
     const size_t g0 = b.global_offset;
+    const bool hourglass = parts[b.part].hourglass.coefficient > 0.0;
     if (b.type == ElementType::Quad4) {
       if constexpr (D == 2) {
         const bool axi = opt_.axisymmetric;
+        b.geom.resize(fe::kQuadGeomStride * b.size());
+        double* const geom = b.geom.data();
 #pragma omp parallel for schedule(static)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;  // eroded: no shape check, no rates
@@ -277,12 +281,16 @@ void FeBody<D>::rates(double dt) {
           }
           L(0, 0) *= ia; L(0, 1) *= ia; L(1, 0) *= ia; L(1, 1) *= ia;
           double vol = g.area;
+          double rc = 1.0;
           if (axi) {
-            const double rc = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+            rc = 0.25 * (x[0] + x[1] + x[2] + x[3]);
             const double vrc = 0.25 * (vx[0] + vx[1] + vx[2] + vx[3]);
             L(2, 2) = vrc / rc;
             vol = rc * g.area;  // m^3 per radian
           }
+          double* const gc = geom + fe::kQuadGeomStride * e;
+          fe::store_quad_geometry(gc, g, rc);
+          if (hourglass) fe::store_quad_hourglass_rates(gc, g, vx, vy);
           b.L[e] = L;
           b.vol[e] = vol;
           b.length[e] = fe::quad_length(x, y, g.area);
@@ -290,10 +298,15 @@ void FeBody<D>::rates(double dt) {
       }
     } else if (b.type == ElementType::Hex8) {
       if constexpr (D == 3) {
+        b.geom.resize(fe::kHexGeomStride * b.size());
+        double* const geom = b.geom.data();
 #pragma omp parallel for schedule(static)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;
-          double x[8], y[8], z[8], vx[8], vy[8], vz[8];
+          double x[8], y[8], z[8], v[3][8];
+          double* const vx = v[0];
+          double* const vy = v[1];
+          double* const vz = v[2];
           for (int c = 0; c < 8; ++c) {
             const int n = conn[8 * e + c];
             x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1]; z[c] = nodes.x[n][2];
@@ -314,6 +327,9 @@ void FeBody<D>::rates(double dt) {
             }
             L(0, j) = l0 * iv; L(1, j) = l1 * iv; L(2, j) = l2 * iv;
           }
+          double* const gc = geom + fe::kHexGeomStride * e;
+          fe::store_hex_geometry(gc, g);
+          if (hourglass) fe::store_hex_hourglass_rates(gc, v);
           b.L[e] = L;
           b.vol[e] = g.vol;
           b.length[e] = fe::hex_length(x, y, z, g.vol);

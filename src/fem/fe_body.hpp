@@ -12,8 +12,8 @@
 //                    or stiffness)  +  truss axial forces;  interactions then add external
 //                    forces into nodes.f (boundaries, ties, contact)
 //   finish_forces    nodes.a = nodes.f / nodes.m (then interactions' constrain() may edit a, v)
-// internal_forces() uses the L of the last rates() call (the same x and v). Formulas with their
-// references are in fe_body.cpp and fe_kernels.hpp.
+// internal_forces() uses the L and the element geometry of the last rates() call (the same x
+// and v). Formulas with their references are in fe_body.cpp and fe_kernels.hpp.
 //
 // Energy: e advances by the trapezoidal stress power (sigma_n + sigma_n+1)/2 : D dt / rho plus
 // the bulk-viscosity work; the hourglass forces' work accumulates per block (EnergyReport::
@@ -94,6 +94,10 @@ struct FeBlock {
   std::vector<double> q;         // bulk viscosity pressure, Pa (added to p in the forces)
   std::vector<double> hg;        // stiffness hourglass: stored generalised forces, hg_stride per element
   std::vector<double> axial;     // truss: axial force, N (output)
+  // Scratch, not state: each element's geometry (and hourglass mode rates) from the last
+  // rates(), which internal_forces() reuses at the same x and v instead of recomputing it
+  // (fe_geometry_cache.hpp has the layout).
+  std::vector<double> geom;
   size_t global_offset = 0;      // first global element index of this block
   size_t slot_offset = 0;        // first element-corner force slot of this block (FeBody scratch)
   size_t size() const { return conn.size() / nodes_per_element(type); }
@@ -225,6 +229,8 @@ class FeBody final : public Body<D> {
   [[noreturn]] void bad_elements(const BadPoints& bad, double time,
                                  const std::function<std::string(size_t, size_t)>& state) const;
   std::string node_positions(size_t block, size_t e) const;
+  /// part_summary(), the part masses left at 0 unless `masses` (energy() needs none).
+  std::vector<PartSummary> summarize(bool masses) const;
 
   std::string name_;
   FeOptions opt_;

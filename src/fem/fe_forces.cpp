@@ -1,11 +1,11 @@
 // FeBody, forces stage: element corner forces from the stress and the hourglass control
-// [FB81], gathered per node in slot order (the same sums for any thread count). Geometry:
-// fem/fe_kernels.hpp.
+// [FB81], gathered per node in slot order (the same sums for any thread count). The geometry is
+// rates()' (fem/fe_geometry_cache.hpp; kernels in fem/fe_kernels.hpp).
 #include <cmath>
 
 #include "fem/fe_body.hpp"
 #include "fem/fe_body_detail.hpp"
-#include "fem/fe_kernels.hpp"
+#include "fem/fe_geometry_cache.hpp"
 
 namespace bastion {
 
@@ -19,6 +19,7 @@ void FeBody<D>::internal_forces(double time) {
     const FePart& part = parts[b.part];
     const size_t lo = own_begin(bi), hi = own_end(bi);  // this rank's elements
     const int* conn = b.conn.data();
+    const double* const geom = b.geom.data();
     Vec<D>* fs = slot_force_.data() + b.slot_offset;
     double* hgp = hg_power_[bi].data();
     const bool stiff = part.hourglass.type == HourglassOptions::Type::Stiffness;
@@ -34,22 +35,19 @@ void FeBody<D>::internal_forces(double time) {
             hgp[e] = 0.0;
             continue;
           }
-          double x[4], y[4], vx[4], vy[4];
-          for (int c = 0; c < 4; ++c) {
-            const int n = conn[4 * e + c];
-            x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1];
-            vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1];
-          }
-          const fe::QuadGeom g = fe::quad_geometry(x, y);
+          const double* const gc = geom + fe::kQuadGeomStride * e;  // rates()' geometry
+          const double area = gc[0], rc = gc[13];
+          const double* const bx = gc + 1;
+          const double* const by = gc + 5;
+          const double* const gamma = gc + 9;
           const Sym3 sg = cauchy(b.pt.s[e], b.pt.p[e] + b.q[e]);
-          // f_iI = -V sigma_ij B_jI / A [FB81 Eq. 19]; planar V = A; axisymmetric V = r_c A per
-          // radian plus the hoop term -A sigma_tt / 4 on f_r (d/dv_rI of the power r_c A sigma_tt v_rc / r_c).
-          const double rc = axi ? 0.25 * (x[0] + x[1] + x[2] + x[3]) : 1.0;
+          // f_iI = -V sigma_ij B_jI / A [FB81 Eq. 19]; planar V = A (r_c = 1); axisymmetric V = r_c A
+          // per radian plus the hoop term -A sigma_tt / 4 on f_r (d/dv_rI of the power r_c A sigma_tt v_rc / r_c).
           const double sxx = sg[0], syy = sg[1], sxy = sg[Sym3::XY], stt = sg[2];
           for (int c = 0; c < 4; ++c) {
-            f[c][0] = -rc * (sxx * g.bx[c] + sxy * g.by[c]);
-            f[c][1] = -rc * (sxy * g.bx[c] + syy * g.by[c]);
-            if (axi) f[c][0] -= 0.25 * g.area * stt;
+            f[c][0] = -rc * (sxx * bx[c] + sxy * by[c]);
+            f[c][1] = -rc * (sxy * bx[c] + syy * by[c]);
+            if (axi) f[c][0] -= 0.25 * area * stt;
           }
           // Hourglass [FB81 Eq. 42-45]: qdot_i = sum_I v_iI gamma_I, f_iI -= Q_i gamma_I with
           // viscous Q_i = Qh rho c sqrt(A) qdot_i (the 2D analogue of LS-DYNA's
@@ -57,12 +55,11 @@ void FeBody<D>::internal_forces(double time) {
           // Q_i += k qdot_i dt with k = Qh (rho c^2) / 2 (hourglass frequency^2 = 8 Qh c^2 / A);
           // both per radian (times r_c) axisymmetric.
           if (Qh > 0.0) {
-            double qx = 0.0, qy = 0.0;
-            for (int c = 0; c < 4; ++c) { qx += vx[c] * g.gamma[c]; qy += vy[c] * g.gamma[c]; }
+            const double qx = gc[14], qy = gc[15];  // sum_I v_iI gamma_I
             const double rho = b.pt.rho[e], cs = b.pt.c[e];
             double Fx, Fy, P;
             if (!stiff) {
-              const double ah = Qh * rho * cs * std::sqrt(g.area) * rc;
+              const double ah = Qh * rho * cs * std::sqrt(area) * rc;
               Fx = ah * qx; Fy = ah * qy;
               P = Fx * qx + Fy * qy;
             } else {
@@ -73,7 +70,7 @@ void FeBody<D>::internal_forces(double time) {
               Fx = h[0]; Fy = h[1];
               P = 0.5 * ((hx0 + h[0]) * qx + (hy0 + h[1]) * qy);
             }
-            for (int c = 0; c < 4; ++c) { f[c][0] -= Fx * g.gamma[c]; f[c][1] -= Fy * g.gamma[c]; }
+            for (int c = 0; c < 4; ++c) { f[c][0] -= Fx * gamma[c]; f[c][1] -= Fy * gamma[c]; }
             hgp[e] = P;
           } else {
             hgp[e] = 0.0;
@@ -90,14 +87,11 @@ void FeBody<D>::internal_forces(double time) {
             hgp[e] = 0.0;
             continue;
           }
-          double x[8], y[8], z[8], v[3][8];
-          for (int c = 0; c < 8; ++c) {
-            const int n = conn[8 * e + c];
-            x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1]; z[c] = nodes.x[n][2];
-            v[0][c] = nodes.v[n][0]; v[1][c] = nodes.v[n][1]; v[2][c] = nodes.v[n][2];
-          }
+          const double* const gc = geom + fe::kHexGeomStride * e;  // rates()' geometry
+          const double vol = gc[0];
+          const double* const gb = gc + 1;    // B_jI at gb[8 j + I]
+          const double* const ahg = gc + 25;  // a_(4+m), j at ahg[3 m + j]
           const bool hg = Qh > 0.0;
-          const fe::HexGeom g = fe::hex_geometry(x, y, z, false);
           const Sym3 sg = cauchy(b.pt.s[e], b.pt.p[e] + b.q[e]);
           double s[3][3] = {{sg[0], sg[Sym3::XY], sg[Sym3::ZX]},
                             {sg[Sym3::XY], sg[1], sg[Sym3::YZ]},
@@ -113,17 +107,15 @@ void FeBody<D>::internal_forces(double time) {
             // Viscous: F = Qh rho c V^(2/3) / 4 qdot (LS-DYNA IHQ=1 scaling); stiffness:
             // F += k qdot dt, k = Qh (rho c^2) V^(1/3) / 8 (hourglass frequency^2 = 8 Qh c^2 / V^(2/3)).
             const Mat3& L = b.L[e];
+            const double* const hv = gc + 37;  // sum_I v_iI Gamma_aI at hv[4 i + a]
             double qd[3][4];
             for (int m = 0; m < 4; ++m) {
-              const auto& G = fe::kHexHg[m];
-              for (int i = 0; i < 3; ++i) {
-                double h = 0.0;
-                for (int c = 0; c < 8; ++c) h += G[c] * v[i][c];
-                qd[i][m] = h - 8.0 * (L(i, 0) * g.ahg[m][0] + L(i, 1) * g.ahg[m][1] + L(i, 2) * g.ahg[m][2]);
-              }
+              const double* const am = ahg + 3 * m;
+              for (int i = 0; i < 3; ++i)
+                qd[i][m] = hv[4 * i + m] - 8.0 * (L(i, 0) * am[0] + L(i, 1) * am[1] + L(i, 2) * am[2]);
             }
             const double rho = b.pt.rho[e], cs = b.pt.c[e];
-            const double l = std::cbrt(g.vol);
+            const double l = std::cbrt(vol);
             double P = 0.0;
             if (!stiff) {
               const double ah = 0.25 * Qh * rho * cs * l * l;
@@ -140,11 +132,10 @@ void FeBody<D>::internal_forces(double time) {
                   P += 0.5 * (h0 + h[4 * i + m]) * qd[i][m];
                 }
             }
-            const double w = 8.0 / g.vol;
+            const double w = 8.0 / vol;
             for (int i = 0; i < 3; ++i)
               for (int j = 0; j < 3; ++j)
-                s[i][j] -= w * (F[i][0] * g.ahg[0][j] + F[i][1] * g.ahg[1][j] + F[i][2] * g.ahg[2][j] +
-                                F[i][3] * g.ahg[3][j]);
+                s[i][j] -= w * (F[i][0] * ahg[j] + F[i][1] * ahg[3 + j] + F[i][2] * ahg[6 + j] + F[i][3] * ahg[9 + j]);
             hgp[e] = P;
           } else {
             hgp[e] = 0.0;
@@ -153,7 +144,7 @@ void FeBody<D>::internal_forces(double time) {
           // Gamma part of the hourglass forces.
           for (int c = 0; c < 8; ++c)
             for (int i = 0; i < 3; ++i)
-              f[c][i] = -(s[i][0] * g.b[0][c] + s[i][1] * g.b[1][c] + s[i][2] * g.b[2][c]) -
+              f[c][i] = -(s[i][0] * gb[c] + s[i][1] * gb[8 + c] + s[i][2] * gb[16 + c]) -
                         (F[i][0] * fe::kHexHg[0][c] + F[i][1] * fe::kHexHg[1][c] + F[i][2] * fe::kHexHg[2][c] +
                          F[i][3] * fe::kHexHg[3][c]);
         }

@@ -81,9 +81,13 @@ inline QuadGeom quad_geometry(const double x[4], const double y[4]) {
 
 /// LS-DYNA characteristic length of a 2D solid: area / longest diagonal (m).
 inline double quad_length(const double x[4], const double y[4], double area) {
-  const double d1 = std::hypot(x[2] - x[0], y[2] - y[0]);
-  const double d2 = std::hypot(x[3] - x[1], y[3] - y[1]);
-  return area / std::max(d1, d2);
+  const double ax = x[2] - x[0], ay = y[2] - y[0], bx = x[3] - x[1], by = y[3] - y[1];
+  // One hypot (a slow call: 7 % of a 2D FE step with two) where the squares already tell the
+  // longer diagonal; both where they are too close to tell, so the length keeps its bits.
+  const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+  if (a2 > b2 * (1.0 + 1e-12)) return area / std::hypot(ax, ay);
+  if (b2 > a2 * (1.0 + 1e-12)) return area / std::hypot(bx, by);
+  return area / std::max(std::hypot(ax, ay), std::hypot(bx, by));
 }
 
 /// One-point hex geometry: volume V (m^3), B_I = dV/dx_I (m^2), 4 hourglass shape vectors.

@@ -16,6 +16,11 @@ using fe::detail::cauchy;
 
 template <int D>
 std::vector<typename FeBody<D>::PartSummary> FeBody<D>::part_summary() const {
+  return summarize(true);
+}
+
+template <int D>
+std::vector<typename FeBody<D>::PartSummary> FeBody<D>::summarize(bool masses) const {
   const double rf = ring_factor();
   std::vector<PartSummary> out(parts.size());
   for (size_t i = 0; i < nodes.size(); ++i) {
@@ -36,7 +41,7 @@ std::vector<typename FeBody<D>::PartSummary> FeBody<D>::part_summary() const {
     const size_t lo = local ? 0 : own_begin(bi), hi = local ? b.size() : own_end(bi);
     for (size_t e = lo; e < hi; ++e) {
       const double u = b.mass[e] * b.pt.e[e] * rf;
-      ps[2].add(b.mass[e] * rf);
+      if (masses) ps[2].add(b.mass[e] * rf);  // the energy check of every step leaves it out
       if (b.pt.status[e] & kEroded) {
         ps[1].add(u);
         ps[3].add(1.0);
@@ -59,7 +64,7 @@ std::vector<typename FeBody<D>::PartSummary> FeBody<D>::part_summary() const {
 template <int D>
 EnergyReport FeBody<D>::energy() const {
   EnergyReport e;
-  for (const auto& s : part_summary()) e += s.energy;
+  for (const auto& s : summarize(false)) e += s.energy;
   return e;
 }
 

@@ -97,5 +97,26 @@ TEST(ExactSum, ExtremesAndSpecials) {
   EXPECT_EQ(ExactSum{}.value(), 0.0);
 }
 
+TEST(ExactSum, SubnormalsMeetTheNormalsExactly) {
+  // Across the subnormal boundary (the significand without its hidden bit): every partial sum
+  // here is a double, so the exact sum must come out to the bit.
+  const double tiny = std::numeric_limits<double>::min();  // 2^-1022, the smallest normal
+  ExactSum s;
+  s.add(1.5 * tiny);            // normal
+  s.add(-0.75 * tiny);          // subnormal, 3 x 2^-1024
+  s.add(-std::ldexp(1.0, -1074));
+  EXPECT_EQ(s.value(), 0.75 * tiny - std::ldexp(1.0, -1074));
+  ExactSum many;
+  for (int i = 0; i < 4096; ++i) many.add(std::ldexp(1.0, -1074));
+  EXPECT_EQ(many.value(), std::ldexp(1.0, -1062));  // 4096 x 2^-1074: normal again
+  ExactSum z;
+  z.add(-0.0);
+  z.add(0.0);
+  EXPECT_EQ(z.value(), 0.0);
+  ExactSum q;
+  q.add(-std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(std::isnan(q.value()));
+}
+
 }  // namespace
 }  // namespace bastion

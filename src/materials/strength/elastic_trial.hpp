@@ -14,13 +14,9 @@
 
 namespace bastion {
 
-/// Q s Q^T with Q the Cayley rotation of the spin over dt (identity when there is no spin).
-inline Sym3 rotate_by_spin(const Sym3& s, const Mat3& L, double dt) {
-  // A = dt W / 2
-  const double a01 = 0.25 * dt * (L(0, 1) - L(1, 0));
-  const double a12 = 0.25 * dt * (L(1, 2) - L(2, 1));
-  const double a20 = 0.25 * dt * (L(2, 0) - L(0, 2));
-  if (a01 == 0.0 && a12 == 0.0 && a20 == 0.0) return s;
+namespace detail {
+/// Q s Q^T for the Cayley rotation of a general skew A (A(0,1) = a01, A(1,2) = a12, A(2,0) = a20).
+inline Sym3 rotate_by_skew(const Sym3& s, double a01, double a12, double a20) {
   // Skew A: A(0,1) = a01, A(1,2) = a12, A(2,0) = a20; axial vector (a12, a20, a01) up to sign.
   const double A[3][3] = {{0.0, a01, -a20}, {-a01, 0.0, a12}, {a20, -a12, 0.0}};
   const double n2 = a01 * a01 + a12 * a12 + a20 * a20;
@@ -46,6 +42,38 @@ inline Sym3 rotate_by_spin(const Sym3& s, const Mat3& L, double dt) {
   r[Sym3::YZ] = rq(1, 2);
   r[Sym3::ZX] = rq(2, 0);
   return r;
+}
+
+/// The same for a spin about z alone (a12 = a20 = 0, every 2D run): rotate_by_skew's products
+/// with their zero terms dropped and the rest in the same order, so the same bits (a zero's
+/// sign aside) for a fifth of the work (tests/unit/materials_spin_test.cpp checks it).
+inline Sym3 rotate_by_skew_z(const Sym3& s, double a01) {
+  const double f = 2.0 / (1.0 + a01 * a01);
+  const double c = 1.0 + f * -(a01 * a01), sn = f * a01;  // Q = [[c, sn, 0], [-sn, c, 0], [0, 0, 1]]
+  const double s00 = s[Sym3::XX], s01 = s[Sym3::XY], s02 = s[Sym3::ZX];
+  const double s11 = s[Sym3::YY], s12 = s[Sym3::YZ];
+  const double qs00 = c * s00 + sn * s01, qs01 = c * s01 + sn * s11;
+  const double qs10 = -sn * s00 + c * s01, qs11 = -sn * s01 + c * s11, qs12 = -sn * s02 + c * s12;
+  Sym3 r;
+  r[Sym3::XX] = qs00 * c + qs01 * sn;
+  r[Sym3::YY] = qs10 * -sn + qs11 * c;
+  r[Sym3::ZZ] = s[Sym3::ZZ];
+  r[Sym3::XY] = qs00 * -sn + qs01 * c;
+  r[Sym3::YZ] = qs12;
+  r[Sym3::ZX] = s02 * c + s12 * sn;
+  return r;
+}
+}  // namespace detail
+
+/// Q s Q^T with Q the Cayley rotation of the spin over dt (identity when there is no spin).
+inline Sym3 rotate_by_spin(const Sym3& s, const Mat3& L, double dt) {
+  // A = dt W / 2
+  const double a01 = 0.25 * dt * (L(0, 1) - L(1, 0));
+  const double a12 = 0.25 * dt * (L(1, 2) - L(2, 1));
+  const double a20 = 0.25 * dt * (L(2, 0) - L(0, 2));
+  if (a01 == 0.0 && a12 == 0.0 && a20 == 0.0) return s;
+  if (a12 == 0.0 && a20 == 0.0) return detail::rotate_by_skew_z(s, a01);
+  return detail::rotate_by_skew(s, a01, a12, a20);
 }
 
 inline Sym3 jaumann_elastic_trial(const Sym3& s, const StepInput& in, double shear_modulus) {
