@@ -2,6 +2,7 @@
 // any split among ranks), element stress in the global frame, hourglass energy, and the fastest
 // node for the energy stop's message.
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <cmath>
 #include <limits>
@@ -35,22 +36,31 @@ std::vector<typename FeBody<D>::PartSummary> FeBody<D>::summarize(bool masses) c
   // the ranks: the same bits for any split. Per part: internal, eroded, mass, eroded count.
   std::vector<ExactSum> sums(4 * parts.size());
   const bool local = sums_local();
-  for (size_t bi = 0; bi < blocks.size(); ++bi) {
-    const FeBlock& b = blocks[bi];
-    ExactSum* ps = sums.data() + 4 * b.part;
-    const size_t lo = local ? 0 : own_begin(bi), hi = local ? b.size() : own_end(bi);
-    for (size_t e = lo; e < hi; ++e) {
-      const double u = b.mass[e] * b.pt.e[e] * rf;
-      if (masses) ps[2].add(b.mass[e] * rf);  // the energy check of every step leaves it out
-      if (b.pt.status[e] & kEroded) {
-        ps[1].add(u);
-        ps[3].add(1.0);
-      } else {
-        ps[0].add(u);
+  // Each thread its own exact sums, merged after: exact, so the same bits for any thread count.
+  const size_t ns = sums.size();
+  std::vector<ExactSum> part_sums(ns * static_cast<size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    ExactSum* const mine = part_sums.data() + ns * static_cast<size_t>(omp_get_thread_num());
+    for (size_t bi = 0; bi < blocks.size(); ++bi) {
+      const FeBlock& b = blocks[bi];
+      ExactSum* ps = mine + 4 * b.part;
+      const size_t lo = local ? 0 : own_begin(bi), hi = local ? b.size() : own_end(bi);
+#pragma omp for schedule(static) nowait
+      for (size_t e = lo; e < hi; ++e) {
+        const double u = b.mass[e] * b.pt.e[e] * rf;
+        if (masses) ps[2].add(b.mass[e] * rf);  // the energy check of every step leaves it out
+        if (b.pt.status[e] & kEroded) {
+          ps[1].add(u);
+          ps[3].add(1.0);
+        } else {
+          ps[0].add(u);
+        }
       }
     }
-    out[b.part].energy.hourglass += hg_energy_[bi] * rf;
   }
+  for (size_t t = 0; t < part_sums.size(); ++t) sums[t % ns] += part_sums[t];
+  for (size_t bi = 0; bi < blocks.size(); ++bi) out[blocks[bi].part].energy.hourglass += hg_energy_[bi] * rf;
   if (!local) comm_->sum(sums);
   for (size_t p = 0; p < parts.size(); ++p) {
     out[p].energy.internal += sums[4 * p].value();
