@@ -12,6 +12,7 @@ struct SourceLoc {
   std::string file;  // scenario path, or "preset CONC-35MPA"
   int line = 0;      // 1-based, 0 when unknown
   int column = 0;
+  bool command_line = false;  // a --set override: relative paths in it are the shell's (the cwd)
   std::string str() const;
 };
 

@@ -16,7 +16,8 @@ namespace bastion {
 
 std::string scenario_relative_path(const Params& t, const std::string& key) {
   const std::filesystem::path p(t.string(key));
-  if (p.is_absolute()) return p.string();
+  // A path from the scenario file is the file's; one from --set is the shell's, as typed.
+  if (p.is_absolute() || t.loc(key).command_line) return p.string();
   const std::filesystem::path scen(t.loc(key).file);
   return (scen.parent_path() / p).lexically_normal().string();
 }

@@ -28,7 +28,8 @@ struct MeshInput {
 template <int D>
 MeshInput<D> mesh_from_params(const Params& t, const std::string& default_part);
 
-/// Path of `file` in table t, relative to the folder of the scenario file that set it.
+/// Path of `file` in table t, relative to the folder of the scenario file that set it (a --set
+/// override's relative path stays relative to the current folder, where the user typed it).
 std::string scenario_relative_path(const Params& t, const std::string& key);
 
 }  // namespace bastion

@@ -36,7 +36,7 @@ Params::Value parse_override_value(const std::string& text) {
 
 void apply_overrides(Params& root, const std::vector<Override>& overrides) {
   for (const auto& o : overrides)
-    root.override_path(o.key, parse_override_value(o.value), SourceLoc{"--set " + o.text()});
+    root.override_path(o.key, parse_override_value(o.value), SourceLoc{"--set " + o.text(), 0, 0, true});
 }
 
 void apply_overrides(Params& root, const std::vector<std::string>& args) {

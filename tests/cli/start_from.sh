@@ -73,6 +73,24 @@ assert pk > 1e9, pk
 print(f"  block {carried} carried + {removed} removed = A's {na['block']['particles']}; charge {nb['charge']['particles']} particles")
 PY
 
+# start_from given on the command line with a relative path: the path is the shell's (relative
+# to the current folder), not the scenario file's; the refusal of a missing one names it as typed.
+python3 - "$a" "$tmp/a1.toml" "$tmp/sub/b4.toml" <<'PY'
+import os, sys
+os.makedirs(os.path.dirname(sys.argv[3]), exist_ok=True)
+s = open(sys.argv[2]).read().replace("checkpoint_interval = 2.0e-5", "").replace("end_time = 1.2e-4", "end_time = 1.0e-5")
+open(sys.argv[3], "w").write(s)
+PY
+( cd "$tmp" && "$bin" run sub/b4.toml --set "run.start_from='A1/checkpoint.bcp'" --out B4 --threads 1 --quiet ) > "$tmp/b4.out" 2>&1
+if [ $? -eq 0 ] && grep -q "^start_from A1/checkpoint.bcp" "$tmp/B4/listing.txt"; then
+  ok "--set run.start_from=A1/checkpoint.bcp read from the current folder (the scenario is in sub/)"
+else bad "--set start_from relative to the cwd: $(cat "$tmp/b4.out")"; fi
+( cd "$tmp" && "$bin" run sub/b4.toml --set "run.start_from='nowhere/checkpoint.bcp'" --out B5 --quiet ) > "$tmp/b5.out" 2>&1
+rc=$?
+if [ $rc -eq 2 ] && grep -q "^error: nowhere/checkpoint.bcp: checkpoint refused: cannot open the file" "$tmp/b5.out" && [ ! -e "$tmp/B5" ]; then
+  ok "a missing start_from from --set refused as typed: $(head -1 "$tmp/b5.out")"
+else bad "missing --set start_from: exit $rc, $(cat "$tmp/b5.out")"; fi
+
 # A 3D scenario cannot start from a 2D checkpoint.
 sed -e "s|^end_time|start_from = \"$ck\"\nend_time|" "$src/examples/sedov-3d.toml" > "$tmp/b3.toml"
 "$bin" run "$tmp/b3.toml" --out "$tmp/B3" --quiet > "$tmp/b3.out" 2>&1
