@@ -106,8 +106,24 @@ void SphSystem<D>::kick(double dt) {
 template <int D>
 void SphSystem<D>::drift(double dt) {
   const size_t n = p.n_real;
+  const MirrorPlane* const pl = planes_.data();
+  const size_t np = planes_.size();
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) p.x[i] += dt * p.v[i];
+  for (size_t i = 0; i < n; ++i) {
+    p.x[i] += dt * p.v[i];
+    // A particle that a step carried through a mirror plane (symmetry plane or wall) comes back
+    // reflected, its normal velocity reversed (its kinetic energy kept): behind the plane it had
+    // no mirror image, so the model lost its symmetry there and its pair sums their energy
+    // balance. Penetration debris squeezed along the symmetry planes did so (case A's energy
+    // error: docs/validation.md).
+    for (size_t k = 0; k < np; ++k) {
+      const int a = pl[k].axis;
+      if ((p.x[i][a] - pl[k].position) * pl[k].side < 0.0) {
+        p.x[i][a] = 2.0 * pl[k].position - p.x[i][a];
+        p.v[i][a] = -p.v[i][a];
+      }
+    }
+  }
 }
 
 template <int D>
