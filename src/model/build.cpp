@@ -255,7 +255,7 @@ Model<D> build_model(const Params& scenario) {
     // the part on the material side stays, as for bodies.
     for (size_t c = 0; c < charges.size(); ++c)
       std::erase_if(pending[body_tables.size() + c].x,
-                    [&](const Vec<D>& x) { return (x[pl.axis] - pl.position) * pl.side < 0.0; });
+                    [&](const Vec<D>& x) { return pl.distance(x[pl.axis]) < 0.0; });
   }
   {
     std::vector<std::array<double, 3>> cuts;

@@ -8,8 +8,9 @@
 // added fresh); its density, stress and smoothing length stay those of that evaluation, which
 // partners read. An evaluation covers the whole held span: density, viscosity switch (its
 // source read as this step's change, sph/viscosity_switch.cpp) and material advance over it,
-// and the velocity and energy close it by the trapezoidal rule, v += (span - dt) / 2 (a_new - a_old), so that over the span v gains span (a_old + a_new) / 2,
-// as the single step's kick-drift-kick would give (with span = dt nothing changes: without
+// and the velocity and energy close it by the trapezoidal rule, v += (span - dt) / 2 (a_new -
+// a_old), so that over the span v gains span (a_old + a_new) / 2, as the single step's
+// kick-drift-kick would give (with span = dt nothing changes: without
 // individual steps every result is the same bits).
 //
 // A particle is held while its time since the last evaluation, with this step and a grown next

@@ -37,7 +37,7 @@ void SphSystem<D>::rebuild_ghosts() {
       if (p.pt.status[src] & kEroded) continue;  // out of the continuum: no mirror image
       const uint8_t chain = k < p.n_real ? 0 : p.ghost_flip[k];
       if (axis_mask(chain) & (1u << pl.axis)) continue;  // never mirror twice across one axis
-      const double dist = (p.x[k][pl.axis] - pl.position) * pl.side;
+      const double dist = pl.distance(p.x[k][pl.axis]);
       const double reach = Kernel<D>::kSupport * 0.5 * (p.h[src] + hmax) * (1.0 + opt_.skin) * 1.05;
       if (dist < 0.0 || dist > reach) continue;
       const size_t g = p.size();
@@ -47,7 +47,7 @@ void SphSystem<D>::rebuild_ghosts() {
       p.ghost_noslip[g] = static_cast<uint8_t>(pl.noslip || (k >= p.n_real && p.ghost_noslip[k]));
       // Position: reflect the point k (which may itself be a ghost).
       p.x[g] = p.x[k];
-      p.x[g][pl.axis] = 2.0 * pl.position - p.x[k][pl.axis];
+      p.x[g][pl.axis] = pl.mirror(p.x[k][pl.axis]);
     }
   }
   refresh_ghost_kinematics();
@@ -65,7 +65,7 @@ void SphSystem<D>::refresh_ghost_kinematics() {
     for (size_t pi = 0; pi < planes_.size(); ++pi) {
       if (!((chain >> pi) & 1)) continue;
       const int k = planes_[pi].axis;
-      x[k] = 2.0 * planes_[pi].position - x[k];
+      x[k] = planes_[pi].mirror(x[k]);
       v[k] = -v[k];
     }
     if (p.ghost_noslip[g]) {

@@ -52,7 +52,8 @@ struct SphOptions {
   /// full support); below it B is shifted, so |B^-1| <= 1 / correction_floor.
   double correction_floor = 0.1;
   /// Individual time steps (sph/individual_steps.cpp): a particle's pair sums and material
-  /// update are evaluated only when its own stable step, limited to its partners', is used up, and at most every this many global steps (1: every particle every step). Between
+  /// update are evaluated only when its own stable step, limited to its partners', is used up,
+  /// and at most every this many global steps (1: every particle every step). Between
   /// evaluations it moves with the rates of its last one.
   int individual_steps = 1;
   /// [run] time_step_growth: how much the next global step may grow (a held particle must
@@ -67,6 +68,10 @@ struct MirrorPlane {
   double position = 0.0;
   int side = 1;
   bool noslip = false;
+  /// Distance (m) of coordinate c along the axis from the plane, negative behind it.
+  double distance(double c) const { return (c - position) * side; }
+  /// The mirror image of coordinate c across the plane.
+  double mirror(double c) const { return 2.0 * position - c; }
 };
 
 }  // namespace bastion

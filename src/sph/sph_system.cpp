@@ -118,8 +118,8 @@ void SphSystem<D>::drift(double dt) {
     // error: docs/validation.md).
     for (size_t k = 0; k < np; ++k) {
       const int a = pl[k].axis;
-      if ((p.x[i][a] - pl[k].position) * pl[k].side < 0.0) {
-        p.x[i][a] = 2.0 * pl[k].position - p.x[i][a];
+      if (pl[k].distance(p.x[i][a]) < 0.0) {
+        p.x[i][a] = pl[k].mirror(p.x[i][a]);
         p.v[i][a] = -p.v[i][a];
       }
     }

@@ -9,18 +9,12 @@
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 #include "sph/sph_system.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
 namespace {
-const char* kBlock = R"(
-[run]
-dimension = 2
-end_time = 1.0
-[materials.steel]
-density = 7850.0
-eos = { type = "linear", bulk_modulus = 1.6e11 }
-strength = { type = "von_mises", shear_modulus = 8.0e10, yield_stress = 3.5e8 }
+const std::string kBlock = test::steel_2d(3.5e8) + R"(
 [[bodies]]
 name = "block"
 material = "steel"

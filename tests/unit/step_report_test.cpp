@@ -12,6 +12,7 @@
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 #include "solver/step_report.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
@@ -48,14 +49,7 @@ TEST(StepReport, PartsAreMatchedByNameAndAnUnlimitedCycleSetsNothing) {
 }
 
 TEST(StepReport, TheFineBlockSetsTheStepAndTheCoarseOneAllowsTwice) {
-  const std::string text = R"(
-[run]
-dimension = 2
-end_time = 1.0
-[materials.steel]
-density = 7850.0
-eos = { type = "linear", bulk_modulus = 1.6e11 }
-strength = { type = "von_mises", shear_modulus = 8.0e10, yield_stress = 5.0e8 }
+  const std::string text = test::steel_2d(5.0e8) + R"(
 [[bodies]]
 name = "fine"
 material = "steel"
