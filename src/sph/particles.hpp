@@ -58,7 +58,8 @@ struct Particles {
   std::vector<uint16_t> material, body;
   std::vector<uint32_t> ghost_source;  // for ghosts: index of the real particle mirrored
   std::vector<uint8_t> ghost_flip;     // for ghosts: bit i set = mirrored across plane i (in order)
-  std::vector<uint8_t> ghost_noslip;   // for ghosts: 1 = wall (all velocity reversed)
+  std::vector<uint8_t> ghost_noslip;   // for ghosts: 1 = image across a wall (moves as a mirror image;
+                                       // the wall's no slip acts on the real particles: SphSystem::kick)
   PointArrays pt;                    // material state (rho, e, s, p, c, ...)
 
   size_t size() const { return x.size(); }

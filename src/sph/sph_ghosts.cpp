@@ -68,9 +68,6 @@ void SphSystem<D>::refresh_ghost_kinematics() {
       x[k] = planes_[pi].mirror(x[k]);
       v[k] = -v[k];
     }
-    if (p.ghost_noslip[g]) {
-      v = -p.v[s];
-    }
     p.x[g] = x;
     p.v[g] = v;
   }

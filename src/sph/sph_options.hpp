@@ -62,7 +62,9 @@ struct SphOptions {
 };
 
 /// A mirror plane x[axis] = position; the material lies on the side `side` (+1: x > position).
-/// Symmetry: normal velocity mirrored (free slip). Wall: all velocity reversed (no slip).
+/// Both have mirror ghosts (normal velocity and the stress components across the plane
+/// mirrored). Symmetry: free slip. Wall: no slip, the real particles within a spacing of it
+/// held to zero tangential velocity (SphSystem::kick).
 struct MirrorPlane {
   int axis = 0;
   double position = 0.0;

@@ -25,7 +25,6 @@ void SphSystem<D>::rates(double dt) {
 #pragma omp parallel for schedule(static)
   for (size_t g = n; g < np; ++g) {
     p.vp[g] = p.vp[p.ghost_source[g]];
-    if (p.ghost_noslip[g]) { p.vp[g] = -p.vp[g]; continue; }
     for (size_t pi = 0; pi < planes_.size(); ++pi)
       if ((p.ghost_flip[g] >> pi) & 1) p.vp[g][planes_[pi].axis] = -p.vp[g][planes_[pi].axis];
   }

@@ -25,6 +25,7 @@ SphSystem<D>::SphSystem(SphOptions opt, std::vector<std::shared_ptr<const Materi
     : opt_(opt), materials_(std::move(materials)), body_names_(std::move(body_names)),
       planes_(std::move(planes)), nlist_(Kernel<D>::kSupport, opt.skin) {
   kernel_.type = opt_.kernel;
+  for (const auto& pl : planes_) any_noslip_ |= pl.noslip;
   for (const auto& m : materials_) strength_.push_back(m->has_strength() ? 1 : 0);
   for (auto s : strength_) any_art_stress_ |= (s && opt_.art_stress > 0.0);
   body_every_.assign(body_names_.size(), 0);
@@ -96,10 +97,43 @@ void SphSystem<D>::kick(double dt) {
   // Every particle, eroded ones too: an eroded particle has no internal force and no heating
   // (internal_forces leaves a = 0, de = 0), so it flies on with its velocity and body forces
   // (gravity), and the momentum it carries stays in the total.
+  if (any_noslip_) hold_at_walls();
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     p.v[i] += dt * p.a[i];
     p.pt.e[i] += dt * p.de[i];
+  }
+}
+
+template <int D>
+void SphSystem<D>::hold_at_walls() {
+  // A wall's no slip: the real particles within one spacing of it (its first layer) keep no
+  // velocity and no acceleration along it (the wall takes that force). A particle arriving
+  // with a tangential velocity loses it to heat, as to friction (the wall itself does no work:
+  // it does not move); held, it moves along the wall neither in the drift nor in the rates'
+  // predicted velocity, so its partners' heating sees the motion that happens. No image can do this: ghosts moving
+  // with the velocity reversed meet no stress field that keeps both the statics of a loaded
+  // wall and the pair sums' energy (docs/theory.md, "Mirror ghosts"), so the ghosts stay
+  // mirror images, as at a symmetry plane, and the hold acts here.
+  const size_t n = p.n_real;
+  const MirrorPlane* const pl = planes_.data();
+  const size_t np = planes_.size();
+  const double inv_hf = 1.0 / opt_.h_factor;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    if (p.pt.status[i] & kEroded) continue;  // out of the continuum: flies on
+    const double dp = p.h[i] * inv_hf;
+    for (size_t k = 0; k < np; ++k) {
+      if (!pl[k].noslip || !(pl[k].distance(p.x[i][pl[k].axis]) < dp)) continue;
+      double vt2 = 0.0;
+      for (int a = 0; a < D; ++a)
+        if (a != pl[k].axis) {
+          vt2 += p.v[i][a] * p.v[i][a];
+          p.v[i][a] = 0.0;
+          p.a[i][a] = 0.0;
+        }
+      p.pt.e[i] += 0.5 * vt2;
+    }
   }
 }
 

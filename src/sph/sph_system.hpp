@@ -147,6 +147,7 @@ class SphSystem final : public Body<D> {
     return m;
   }
   void rebuild_ghosts();
+  void hold_at_walls();
   void refresh_ghost_kinematics();
   void refresh_ghost_state();
   void compute_artificial_stress();
@@ -159,6 +160,7 @@ class SphSystem final : public Body<D> {
   std::vector<std::string> body_names_;
   mutable std::vector<double> body_dt_;  // s, each body's smallest step in the last stable_dt
   std::vector<MirrorPlane> planes_;
+  bool any_noslip_ = false;  // a wall among planes_ (kick: its no slip)
   std::vector<double> body_h_max_;  // per body; empty: opt_.h_max_ratio
   NeighborList<D> nlist_;
   std::vector<Sym3> art_stress_;  // R_i of Gray et al. 2001 (already divided by eta^2), per point
