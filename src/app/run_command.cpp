@@ -520,6 +520,10 @@ int guarded(const std::string& scenario, const std::vector<std::string>& sets, c
   };
   try {
     Params root = read_toml_params(scenario);
+    if (root.has("study"))  // a study file given to run, check or estimate: say what it is
+      throw InputError(root.loc("study"), "study",
+                       "this is a study file: run its cases with `bastion study " + scenario +
+                           "`, check them with `bastion study --check " + scenario + "`");
     apply_overrides(root, sets);  // --set KEY=VALUE; unknown keys fail in build_model's finish()
     return body(root, read_header(root).dimension);
   } catch (const InputError& e) {

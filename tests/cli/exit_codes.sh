@@ -97,6 +97,9 @@ row 2 "study: a case names a missing key" "$bin" study "$tmp/study.toml" --no-pl
 head -6 "$tmp/study.toml" > "$tmp/study_ok.toml"  # [study] and case a only
 row 0 "study: every case ended normally" "$bin" study "$tmp/study_ok.toml" --no-plots
 row 2 "study: file missing" "$bin" study "$tmp/none.toml"
+row 2 "check of a study file: names bastion study" "$bin" check "$tmp/study_ok.toml"; has "bastion study --check"
+row 2 "run of a study file (nothing written)" "$bin" run "$tmp/study_ok.toml" --out "$tmp/wrong"; has "study file"
+[ ! -e "$tmp/wrong" ] || { echo "FAIL: run of a study file wrote $tmp/wrong"; fail=$((fail+1)); }
 
 # keys
 row 0 "keys: the tables" "$bin" keys
