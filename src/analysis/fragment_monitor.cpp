@@ -37,14 +37,20 @@ void FragmentMonitor<D>::sample(const Particles<D>& p, double time) {
 }
 
 template <int D>
-FragmentsReport FragmentMonitor<D>::report(const Particles<D>& p) const {
+FragmentsReport FragmentMonitor<D>::report(const Particles<D>& p, const std::vector<Vec<D>>& x0_by_id) const {
   FragmentsReport r;
   std::vector<FragmentPoint<D>> pts;
+  std::vector<FacePoint<D>> face_pts;
   for (size_t i = 0; i < p.n_real; ++i) {
     if (p.body[i] != body_) continue;
-    pts.push_back({p.x[i], p.m[i], !broken(p, i)});
+    const bool b = broken(p, i);
+    pts.push_back({p.x[i], p.m[i], !b});
+    if (p.id[i] < x0_by_id.size())
+      face_pts.push_back({x0_by_id[p.id[i]], p.m[i], (p.pt.status[i] & kEroded) ? 1.0 : p.pt.damage[i], b});
   }
   r.fragments = find_fragments<D>(pts, s_.find);
+  // Two layers: the outermost particles and the ones behind them (centres 0.5 and 1.5 spacings in).
+  r.faces = face_damage<D>(face_pts, 1.01 * s_.spacing, s_.find.planes, s_.find.plane_band);
   fractions(p, r.broken_fraction, r.mean_damage);
   r.settled_time = history_.settled_time();
   r.still_growing = history_.still_growing();

@@ -2,7 +2,8 @@
 // [fragments]: how a body breaks (analysis/fragments.hpp). Sampled at every history row: the
 // broken mass fraction and the mean damage, so the summary says when the damage stopped
 // growing; at the end: the fragments (connected intact particles), counted for the whole body
-// across the model's symmetry planes.
+// across the model's symmetry planes, and the damage on each outer face of the body (the
+// particles within two initial spacings of it, by initial position).
 //
 //   [fragments]
 //   body = "cube"          the SPH body (required)
@@ -38,6 +39,7 @@ struct FragmentsReport {
   double mean_damage = 0.0;      // mass-weighted, now
   double settled_time = 0.0;     // s: the broken fraction within 1 % of its last value from here on
   bool still_growing = false;    // settled only in the last tenth of the run (or not at all)
+  std::vector<FaceDamage> faces; // the body's outer faces: particles within two initial spacings
 };
 
 template <int D>
@@ -45,7 +47,8 @@ class FragmentMonitor {
  public:
   FragmentMonitor(FragmentsSettings s, uint16_t body) : s_(std::move(s)), body_(body) {}
   void sample(const Particles<D>& p, double time);
-  FragmentsReport report(const Particles<D>& p) const;
+  /// x0_by_id: every particle's initial position by id (the faces are of the initial body).
+  FragmentsReport report(const Particles<D>& p, const std::vector<Vec<D>>& x0_by_id) const;
   const FragmentsSettings& settings() const { return s_; }
   const DamageHistory& history() const { return history_; }
   void visit_state(StateVisitor& v);

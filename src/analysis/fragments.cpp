@@ -131,6 +131,50 @@ FragmentResult find_fragments(const std::vector<FragmentPoint<D>>& points, const
 template FragmentResult find_fragments<2>(const std::vector<FragmentPoint<2>>&, const FragmentOptions&);
 template FragmentResult find_fragments<3>(const std::vector<FragmentPoint<3>>&, const FragmentOptions&);
 
+template <int D>
+std::vector<FaceDamage> face_damage(const std::vector<FacePoint<D>>& points, double band,
+                                    const std::vector<FragmentPlane>& planes, double plane_band) {
+  std::vector<FaceDamage> faces;
+  if (points.empty()) return faces;
+  Vec<D> lo = points[0].x0, hi = points[0].x0;
+  for (const auto& q : points)
+    for (int a = 0; a < D; ++a) {
+      lo[a] = std::min(lo[a], q.x0[a]);
+      hi[a] = std::max(hi[a], q.x0[a]);
+    }
+  for (int a = 0; a < D; ++a)
+    for (int side : {-1, 1}) {
+      const double pos = side < 0 ? lo[a] : hi[a];
+      // A symmetry plane stands half a spacing beyond the outermost centres.
+      bool on_plane = false;
+      for (const auto& pl : planes) on_plane |= pl.axis == a && std::abs(pl.position - pos) < plane_band;
+      if (on_plane) continue;
+      FaceDamage f;
+      f.axis = a;
+      f.side = side;
+      f.position = pos;
+      double mb = 0.0, md = 0.0;
+      for (const auto& q : points) {
+        if (std::abs(q.x0[a] - pos) > band) continue;
+        ++f.particles;
+        f.mass += q.mass;
+        md += q.mass * q.damage;
+        if (q.broken) mb += q.mass;
+      }
+      if (f.mass > 0.0) {
+        f.broken_fraction = mb / f.mass;
+        f.mean_damage = md / f.mass;
+      }
+      faces.push_back(f);
+    }
+  return faces;
+}
+
+template std::vector<FaceDamage> face_damage<2>(const std::vector<FacePoint<2>>&, double,
+                                                const std::vector<FragmentPlane>&, double);
+template std::vector<FaceDamage> face_damage<3>(const std::vector<FacePoint<3>>&, double,
+                                                const std::vector<FragmentPlane>&, double);
+
 void DamageHistory::add(double time, double broken_fraction, double mean_damage) {
   time_.push_back(time);
   broken_.push_back(broken_fraction);

@@ -56,6 +56,34 @@ struct FragmentResult {
   size_t debris_sets = 0;           // connected intact sets below min_particles (model)
 };
 
+/// The damage on one face of a body's initial bounding box: the particles whose initial
+/// position lies within `band` of it (seed 001: "the side nearer the charge more damaged"; the
+/// seed's "damage region on the flank and bottom surfaces"). Faces on a symmetry plane are the
+/// body's inside, not a surface, and are left out.
+struct FaceDamage {
+  int axis = 0;
+  int side = -1;                 // -1: the face at the smallest coordinate, +1: the largest
+  double position = 0.0;         // m, of the outermost initial particle centres
+  size_t particles = 0;
+  double mass = 0.0;             // kg, model
+  double broken_fraction = 0.0;  // of the band's mass
+  double mean_damage = 0.0;      // mass-weighted (eroded: 1)
+};
+
+template <int D>
+struct FacePoint {
+  Vec<D> x0;           // initial position, m
+  double mass = 0.0;   // kg (model)
+  double damage = 0.0;
+  bool broken = false;
+};
+
+/// Damage on the 2D faces of the points' initial bounding box, in the order xmin, xmax, ymin,
+/// ... (those within plane_band of one of `planes` left out): points within `band` (m) of each.
+template <int D>
+std::vector<FaceDamage> face_damage(const std::vector<FacePoint<D>>& points, double band,
+                                    const std::vector<FragmentPlane>& planes, double plane_band);
+
 /// Connected intact sets of points (a cell grid of the link size and union-find: O(N)).
 template <int D>
 FragmentResult find_fragments(const std::vector<FragmentPoint<D>>& points, const FragmentOptions& opt);

@@ -183,6 +183,17 @@ nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsRepor
                    {"debris_mass_kg", f.debris_mass},
                    {"debris_sets", f.debris_sets},
                    {"largest", largest}};
+  // The outer faces of the body (not those on a symmetry plane): damage in their two outer layers.
+  nlohmann::json faces = nlohmann::json::array();
+  std::string face_text;
+  for (const FaceDamage& fd : r.faces) {
+    const std::string name = fmt::format("{}{}", "xyz"[fd.axis], fd.side < 0 ? "min" : "max");
+    faces.push_back({{"face", name}, {"position_m", fd.position}, {"particles", fd.particles}, {"mass_kg", fd.mass},
+                     {"broken_mass_fraction", fd.broken_fraction}, {"mean_damage", fd.mean_damage}});
+    face_text += fmt::format("{}{} {:.1f} % / {:.3f}", face_text.empty() ? "" : ", ", name, 100.0 * fd.broken_fraction,
+                             fd.mean_damage);
+  }
+  j["faces"] = faces;
   listing.line(fmt::format("fragments of body \"{}\" (damage >= {:g} is broken; {} symmetry plane(s): whole-body counts "
                            "and masses are the model's mirrored):",
                            s.body, s.damage, s.find.planes.size()));
@@ -197,6 +208,9 @@ nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsRepor
                            "(kg; kg/m planar 2D): {}; debris {:.4g} of {:.4g}",
                            f.whole_count, s.find.min_particles, f.fragments.size(), masses.empty() ? "none" : masses,
                            whole * f.debris_mass, whole * f.body_mass));
+  if (!face_text.empty())
+    listing.line("  outer faces (their two outer layers of particles, by initial position), broken mass / mean damage: " +
+                 face_text);
   return j;
 }
 
@@ -467,7 +481,7 @@ void RunOutput<D>::write_summary(bool normal, const std::string& message, double
   if constexpr (D >= 2)
     if (model_.fragments && sim.sph) {
       const auto& fm = *model_.fragments;
-      j["fragments"] = fragments_report(fm.settings(), fm.report(sim.sph->p), listing_);
+      j["fragments"] = fragments_report(fm.settings(), fm.report(sim.sph->p, x0_by_id_), listing_);
       write_damage_history(dir_ + "/damage_history.csv", fm.settings().body, fm.history());
     }
   j["elements"] = elements;

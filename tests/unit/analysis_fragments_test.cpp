@@ -130,3 +130,37 @@ TEST(DamageHistory, SettledTimeAndGrowth) {
   c.unpack(h.pack());
   EXPECT_EQ(c.pack(), h.pack());
 }
+
+TEST(FaceDamage, EachOuterFaceGetsItsTwoOuterLayersAndSymmetryPlanesAreLeftOut) {
+  // 10 x 10 x 10 lattice, dp 0.1 m, on the symmetry planes x = 0 and z = 0 (a quarter model).
+  // Damage: 1 in the bottom layer (j = 0), 0.5 in the layer above it, 0.2 in the top two layers,
+  // 0 elsewhere; the bottom layer is also broken.
+  const double dp = 0.1;
+  std::vector<FacePoint<3>> p;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) {
+        const double d = j == 0 ? 1.0 : j == 1 ? 0.5 : j >= 8 ? 0.2 : 0.0;
+        p.push_back({Vec<3>{{(i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp}}, 2.0, d, j == 0});
+      }
+  const std::vector<FragmentPlane> planes{{0, 0.0}, {2, 0.0}};
+  const auto faces = face_damage<3>(p, 1.01 * dp, planes, 0.75 * dp);
+  ASSERT_EQ(faces.size(), 4u);  // xmax, ymin, ymax, zmax: xmin and zmin lie on the planes
+  EXPECT_EQ(faces[0].axis, 0);
+  EXPECT_EQ(faces[0].side, 1);
+  const FaceDamage& bottom = faces[1];
+  EXPECT_EQ(bottom.axis, 1);
+  EXPECT_EQ(bottom.side, -1);
+  EXPECT_NEAR(bottom.position, 0.05, 1e-12);
+  EXPECT_EQ(bottom.particles, 200u);  // two layers of 100
+  EXPECT_DOUBLE_EQ(bottom.mass, 400.0);
+  EXPECT_DOUBLE_EQ(bottom.broken_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(bottom.mean_damage, 0.75);
+  const FaceDamage& top = faces[2];
+  EXPECT_EQ(top.side, 1);
+  EXPECT_NEAR(top.mean_damage, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(top.broken_fraction, 0.0);
+  // A side face (x = 1 m): its two layers hold every j, so the mean over j of the profile.
+  EXPECT_NEAR(faces[0].mean_damage, (1.0 + 0.5 + 0.4) / 10.0, 1e-12);
+  EXPECT_DOUBLE_EQ(faces[0].broken_fraction, 0.1);
+}
