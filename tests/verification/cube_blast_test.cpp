@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solver/gauges.hpp"
 #include "sph/sph_system.hpp"
 #include "support/harness.hpp"
 
@@ -16,7 +17,8 @@ using namespace bastion;
 
 namespace {
 // The example at 40 mm concrete and 15 mm sand, run to 0.3 ms; `tensile_failure` as given.
-Model<3> coarse_cube(const std::string& tensile_failure = "") {
+// x0: the particles' initial positions by id (for the faces of [fragments]).
+Model<3> coarse_cube(std::vector<Vec<3>>& x0, const std::string& tensile_failure = "") {
   Params root = test::load_example("seed001/cube-blast.toml");
   const SourceLoc here{"test override"};
   root.tables("bodies")[0]->set("spacing", 0.04, here);
@@ -26,13 +28,15 @@ Model<3> coarse_cube(const std::string& tensile_failure = "") {
   Model<3> model = build_model<3>(root);
   auto& sim = *model.sim;
   sim.initialize();
+  x0 = initial_positions(sim.sph->p);
   while (sim.time < sim.run.end_time * (1.0 - 1e-12)) sim.step();
   return model;
 }
 }  // namespace
 
 TEST(CubeBlast, CoarseRunKeepsItsDamagedSectionAndKineticEnergy) {
-  Model<3> model = coarse_cube();
+  std::vector<Vec<3>> x0;
+  Model<3> model = coarse_cube(x0);
   auto& sim = *model.sim;
   const auto& p = sim.sph->p;
   const int cube = 0;  // the first [[bodies]]
@@ -59,7 +63,7 @@ TEST(CubeBlast, CoarseRunKeepsItsDamagedSectionAndKineticEnergy) {
   // broken mass add up to the body's.
   ASSERT_TRUE(model.fragments);
   model.fragments->sample(p, sim.time);
-  const FragmentsReport fr = model.fragments->report(p);
+  const FragmentsReport fr = model.fragments->report(p, x0);
   std::printf("fragments: broken %.4f of the mass, %g piece(s) in the whole cube, body %.2f kg (quarter)\n",
               fr.broken_fraction, fr.fragments.whole_count, fr.fragments.body_mass);
   EXPECT_NEAR(fr.fragments.body_mass, model.bodies[0].mass, 1e-9 * model.bodies[0].mass);
@@ -67,6 +71,18 @@ TEST(CubeBlast, CoarseRunKeepsItsDamagedSectionAndKineticEnergy) {
   EXPECT_NEAR(fr.broken_fraction, 0.2513, 0.02);  // this run when [fragments] went in
   EXPECT_DOUBLE_EQ(fr.fragments.whole_count, 1.0);
   EXPECT_EQ(fr.fragments.fragments.size(), 1u);
+  // The outer faces (xmax, ymin, ymax, zmax: x = 0 and z = 0 are the quarter's planes). The
+  // bottom face (ymin) is the one nearer the charge (0.485 m against the top's 0.515 m, which
+  // holds the borehole's mouth): the test saw the side nearer the charge more damaged.
+  ASSERT_EQ(fr.faces.size(), 4u);
+  const FaceDamage &bottom = fr.faces[1], &top = fr.faces[2], &side = fr.faces[0];
+  ASSERT_EQ(bottom.axis, 1);
+  ASSERT_EQ(bottom.side, -1);
+  std::printf("faces (broken / mean damage): bottom %.4f / %.4f, top %.4f / %.4f, side x %.4f / %.4f\n",
+              bottom.broken_fraction, bottom.mean_damage, top.broken_fraction, top.mean_damage, side.broken_fraction,
+              side.mean_damage);
+  EXPECT_GT(bottom.mean_damage, top.mean_damage);
+  EXPECT_GT(bottom.broken_fraction, top.broken_fraction);
 }
 
 // The same coarse run with principal-stress cracking (strength.tensile_failure = "principal"):
@@ -74,7 +90,8 @@ TEST(CubeBlast, CoarseRunKeepsItsDamagedSectionAndKineticEnergy) {
 // hydro failure does not see. A crack sets only the particle's crack bit, not its damage, and
 // [fragments] counts it as broken: more of the cube is broken than with hydro at the same time.
 TEST(CubeBlast, PrincipalCracksCountAsBrokenAndBreakMoreThanHydro) {
-  Model<3> model = coarse_cube("principal");
+  std::vector<Vec<3>> x0;
+  Model<3> model = coarse_cube(x0, "principal");
   auto& sim = *model.sim;
   const auto& p = sim.sph->p;
   double mass = 0.0, cracked_only = 0.0;
@@ -85,7 +102,7 @@ TEST(CubeBlast, PrincipalCracksCountAsBrokenAndBreakMoreThanHydro) {
   }
   ASSERT_TRUE(model.fragments);
   model.fragments->sample(p, sim.time);
-  const FragmentsReport fr = model.fragments->report(p);
+  const FragmentsReport fr = model.fragments->report(p, x0);
   std::printf("cube 40 mm, principal, to %.3f ms: broken %.4f of the mass (cracked below D 0.9: %.4f), %g piece(s), "
               "energy error %.2e\n",
               1e3 * sim.time, fr.broken_fraction, cracked_only / mass, fr.fragments.whole_count, sim.energy_error());
