@@ -84,9 +84,20 @@ std::shared_ptr<FragmentMonitor<D>> read_fragments(const Params& root, const std
   s.find.link = t.number_in("link", 1.5, 1.0, 10.0) * s.spacing;
   s.find.min_particles = static_cast<size_t>(t.integer("min_particles", 2, 1, 1000000000));
   s.find.plane_band = 0.75 * s.spacing;
+  // Symmetry planes that hold the body up (a dam head's base: normal held, free slip) are
+  // supports, not mirrors: the body is not doubled across them.
+  std::vector<bool> support(3, false);
+  if (t.has("supports"))
+    for (const auto& a : t.strings("supports")) {
+      const auto k = std::string("xyz").find(a);
+      if (a.size() != 1 || k == std::string::npos || static_cast<int>(k) >= D)
+        t.fail("supports", fmt::format("\"{}\" is not an axis of this {}D model (x, y{})", a, D, D == 3 ? ", z" : ""));
+      support[k] = true;
+    }
   for (const auto& pl : planes) {
     if (pl.noslip) continue;                                          // a wall: the body ends there
     if (axisymmetric && pl.axis == 0 && pl.position == 0.0) continue;  // the axis: particles are rings already
+    if (support[pl.axis]) continue;                                   // a support: the body ends there too
     s.find.planes.push_back({pl.axis, pl.position});
   }
   return std::make_shared<FragmentMonitor<D>>(std::move(s), static_cast<uint16_t>(b));

@@ -12,6 +12,8 @@
 //                          without setting the damage) or eroded
 //   link = 1.5             intact particles closer than this many initial spacings are joined [1.5]
 //   min_particles = 2      smaller connected sets are debris [2]
+//   supports = ["y"]       axes of symmetry planes that support the body rather than mirror it
+//                          (a base held normal): not mirrored in the whole-body counts [none]
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -160,6 +160,9 @@ void add_run_keys(std::vector<KeyDecl>& d) {
        "intact particles closer than this many initial spacings belong to one fragment"},
       {"fragments", "min_particles", "integer", "", "2", "[1, 1000000000]",
        "connected intact sets smaller than this count as debris"},
+      {"fragments", "supports", "strings", "", "(none)", "",
+       "axes of the symmetry planes that support the body (a base held normal) rather than mirror it: the whole-body "
+       "counts and masses are not mirrored across them, and their faces count as outer faces"},
       {"crater", "airborne_speed", "number", "m/s", "2", "> 0",
        "soil slower than this is never in flight"},
       {"crater", "bin", "number", "m", "(the soil's spacing)", "> 0",
