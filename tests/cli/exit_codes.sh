@@ -66,6 +66,7 @@ if [ $rc -eq 130 ]; then echo "ok   130  run: SIGINT (SIGTERM 143: restart.sh)";
 row 0 "check: passed" "$bin" check "$sod"
 row 2 "check: bad key" "$bin" check "$src/tests/data/malformed/unknown_key.toml"
 row 3 "check: invalid initial state" "$bin" check "$tmp/rigid.toml"
+row 2 "check: [fragments] supports names no axis" "$bin" check "$src/examples/seed001/cube-blast.toml" --probe-cycles 0 --set 'fragments.supports=["w"]'; has "fragments.supports"
 row 0 "estimate: done" "$bin" estimate "$src/examples/charge-in-soil.toml" --set 'bodies[soil].spacing=0.04'
 row 2 "estimate: bad key" "$bin" estimate "$src/tests/data/malformed/unknown_key.toml"
 
