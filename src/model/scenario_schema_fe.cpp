@@ -283,7 +283,7 @@ void add_fe_keys(std::vector<KeyDecl>& d) {
       {"boundaries.velocity", "value", "number", "m/s", "(none)", "",
        "constant velocity (instead of curve)"},
       {"boundaries.wall", "axis", "choice", "", "(required)", "x | y | z",
-       "normal axis of the wall"},
+       "normal axis of the wall (SPH: a no-slip mirror plane, its first layer of particles held along it)"},
       {"boundaries.wall", "position", "number", "m", "(required)", "",
        "position of the wall along axis"},
       {"ties", "faces", "string", "", "\"\"", "",
