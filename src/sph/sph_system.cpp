@@ -94,10 +94,10 @@ void SphSystem<D>::initialize(double time) {
 template <int D>
 void SphSystem<D>::kick(double dt) {
   const size_t n = p.n_real;
+  if (any_noslip_) hold_at_walls();  // a wall's no slip, on the velocity and the acceleration
   // Every particle, eroded ones too: an eroded particle has no internal force and no heating
   // (internal_forces leaves a = 0, de = 0), so it flies on with its velocity and body forces
   // (gravity), and the momentum it carries stays in the total.
-  if (any_noslip_) hold_at_walls();
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     p.v[i] += dt * p.a[i];
@@ -111,10 +111,10 @@ void SphSystem<D>::hold_at_walls() {
   // velocity and no acceleration along it (the wall takes that force). A particle arriving
   // with a tangential velocity loses it to heat, as to friction (the wall itself does no work:
   // it does not move); held, it moves along the wall neither in the drift nor in the rates'
-  // predicted velocity, so its partners' heating sees the motion that happens. No image can do this: ghosts moving
-  // with the velocity reversed meet no stress field that keeps both the statics of a loaded
-  // wall and the pair sums' energy (docs/theory.md, "Mirror ghosts"), so the ghosts stay
-  // mirror images, as at a symmetry plane, and the hold acts here.
+  // predicted velocity, so its partners' heating sees the motion that happens. No image can
+  // do this: ghosts moving with the velocity reversed meet no stress field that keeps both
+  // the statics of a loaded wall and the pair sums' energy (docs/theory.md, "Mirror ghosts"),
+  // so the ghosts stay mirror images, as at a symmetry plane, and the hold acts here.
   const size_t n = p.n_real;
   const MirrorPlane* const pl = planes_.data();
   const size_t np = planes_.size();
