@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/params_vec.hpp"
 #include "materials/material_point.hpp"
 #include "solver/state_visitor.hpp"
 
@@ -88,12 +89,7 @@ std::shared_ptr<FragmentMonitor<D>> read_fragments(const Params& root, const std
   // supports, not mirrors: the body is not doubled across them.
   std::vector<bool> support(3, false);
   if (t.has("supports"))
-    for (const auto& a : t.strings("supports")) {
-      const auto k = std::string("xyz").find(a);
-      if (a.size() != 1 || k == std::string::npos || static_cast<int>(k) >= D)
-        t.fail("supports", fmt::format("\"{}\" is not an axis of this {}D model (x, y{})", a, D, D == 3 ? ", z" : ""));
-      support[k] = true;
-    }
+    for (int k : read_axes(t, "supports", D)) support[k] = true;
   for (const auto& pl : planes) {
     if (pl.noslip) continue;                                          // a wall: the body ends there
     if (axisymmetric && pl.axis == 0 && pl.position == 0.0) continue;  // the axis: particles are rings already

@@ -26,4 +26,18 @@ inline int read_axis(const Params& t, const std::string& key, int dim) {
   return static_cast<int>(std::find(all.begin(), all.end(), a) - all.begin());
 }
 
+/// `key` as a list of axis names ("x", "y", "z" among the first `dim`); returns their indices.
+inline std::vector<int> read_axes(const Params& t, const std::string& key, int dim) {
+  static const std::string all = "xyz";
+  std::vector<int> out;
+  for (const auto& a : t.strings(key)) {
+    const auto k = all.find(a);
+    if (a.size() != 1 || k == std::string::npos || static_cast<int>(k) >= dim)
+      t.fail(key, "\"" + a + "\" is not an axis of this " + std::to_string(dim) + "D model (x, y" +
+                      (dim == 3 ? ", z)" : ")"));
+    out.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
 }  // namespace bastion
