@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include "sph/sph_system.hpp"
+#include "support/gauge_peak.hpp"
 #include "support/harness.hpp"
 
 using namespace bastion;
@@ -23,12 +24,7 @@ TEST(ExplosionCaseC, CoarseRunKeepsItsTargetPointPeak) {
   auto& sim = *model.sim;
   sim.initialize();
   ASSERT_EQ(model.gauges[0].name(), "target_point");
-  double peak = 0.0, t_peak = 0.0;
-  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) {
-    sim.step();
-    const double vy = model.gauges[0].sample(*sim.sph)[3];  // density, pressure, vx, vy, ...
-    if (std::abs(vy) > std::abs(peak)) { peak = vy; t_peak = sim.time; }
-  }
+  const auto [peak, t_peak] = test::run_tracking_vy(model);
   std::printf("case C, 0.25 m / 0.1 m, to %.2f ms (%ld cycles): target point peak vy %.4f m/s at %.3f ms, "
               "energy error %.2e\n", 1e3 * sim.time, sim.cycle, peak, 1e3 * t_peak, sim.energy_error());
   EXPECT_NEAR(peak / -2.855, 1.0, 0.05);  // m/s, downward: the charge is above the point
@@ -45,12 +41,7 @@ TEST(ExplosionCaseC, IndividualStepsKeepThePeakWithinTwoPercent) {
   Model<3> model = build_model<3>(root);
   auto& sim = *model.sim;
   sim.initialize();
-  double peak = 0.0, t_peak = 0.0;
-  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) {
-    sim.step();
-    const double vy = model.gauges[0].sample(*sim.sph)[3];
-    if (std::abs(vy) > std::abs(peak)) { peak = vy; t_peak = sim.time; }
-  }
+  const auto [peak, t_peak] = test::run_tracking_vy(model);
   const double share = static_cast<double>(sim.sph->evaluations()) / static_cast<double>(sim.sph->particle_steps());
   std::printf("case C, 0.25 m / 0.1 m, individual steps, to %.2f ms (%ld cycles): peak vy %.4f m/s at %.3f ms, "
               "energy error %.2e, %.3f of the particle-steps evaluated\n",

@@ -24,6 +24,7 @@
 #include "model/start_from.hpp"
 #include "solver/state_visitor.hpp"
 #include "sph/sph_system.hpp"
+#include "support/gauge_peak.hpp"
 #include "support/harness.hpp"
 
 using namespace bastion;
@@ -48,14 +49,8 @@ TargetPeak run_explosion(Model<3>& model) {
   auto& sim = *model.sim;
   sim.initialize();
   EXPECT_EQ(model.gauges[0].name(), "target_point");
-  TargetPeak pk;
-  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) {
-    sim.step();
-    const double vy = model.gauges[0].sample(*sim.sph)[3];  // density, pressure, vx, vy, ...
-    if (std::abs(vy) > std::abs(pk.vy)) { pk.vy = vy; pk.time = sim.time; }
-  }
-  pk.energy_error = sim.energy_error();
-  return pk;
+  const test::VerticalPeak v = test::run_tracking_vy(model);
+  return {v.vy, v.time, sim.energy_error()};
 }
 }  // namespace
 
