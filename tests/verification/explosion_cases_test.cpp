@@ -88,6 +88,11 @@ TEST(ExplosionCases, CoarseGradedCasesKeepTheSeedsOrder) {
   Model<3> b = build_model<3>(scenario("seed001/explosion-graded.toml", b_sets));
   const TargetPeak pb = run_explosion(b);
   Model<3> c = build_model<3>(scenario("seed001/explosion-graded.toml", to));
+  // [fragments] supports = ["y"]: the base (y = -15 m) holds the dam up, so the whole dam head is
+  // the model mirrored across x = 0 and z = 0 only (4 copies; across the base too it was 8).
+  ASSERT_TRUE(c.fragments);
+  EXPECT_EQ(c.fragments->settings().find.planes.size(), 2u);
+  for (const auto& pl : c.fragments->settings().find.planes) EXPECT_NE(pl.axis, 1);
   const TargetPeak pc = run_explosion(c);
   for (const auto& [name, p] : {std::pair{"A", pa}, {"B", pb}, {"C", pc}})
     std::printf("case %s: target point peak vy %.4f m/s at %.3f ms, energy error %.2e\n", name, p.vy, 1e3 * p.time,
