@@ -14,11 +14,13 @@ endif()
 # -ffp-contract=off: no fused multiply-add contraction, so a native build gives the same bits as
 # the portable one (only the vector width changes, never the rounding of an expression) and the
 # reference numbers in docs/validation.md hold on every machine. See docs/validation.md, Speed.
+# -fno-math-errno: sqrt without its errno branch, so that the pair loops vectorise it (errno is
+# never read here; the results are the same bits).
 option(BASTION_PORTABLE "Build for any x86-64-v2 processor instead of -march=native" OFF)
 if(BASTION_PORTABLE)
-  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")  # x86-64-v2 has no FMA to contract
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -fno-math-errno -DNDEBUG")  # x86-64-v2 has no FMA to contract
 else()
-  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -ffp-contract=off -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -ffp-contract=off -fno-math-errno -DNDEBUG")
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

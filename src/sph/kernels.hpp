@@ -3,6 +3,7 @@
 // normalised in 1, 2 and 3 dimensions. grad returns dW/dr / r so that grad_i W = x_ij * f.
 // Cubic B-spline: Monaghan & Lattanzio 1985. Wendland C2: Wendland 1995, in the support-2h
 // scaling of Dehnen & Aly 2012 (1D uses the C2 Wendland function of 1D, (1 - q)^3 (1 + 3q)).
+#include <cmath>
 #include <numbers>
 
 namespace bastion {
@@ -78,6 +79,31 @@ struct Kernel {
       return q > 0.0 ? -s * 0.75 * t * t / q : 0.0;
     }
     return grad_over_r(r, 1.0 / hinv);
+  }
+
+  /// f[k] = grad_over_r_hinv(sqrt(r2[k]), 2 / sup[k]) for k < n, written over f in place of r2
+  /// (sup = h_i + h_j, m): the same bits as the one-pair call, with the cubic spline's branches
+  /// as selects so that the compiler takes several pairs per instruction (the square root and
+  /// the two divisions are the cost of a pair in the rates loop).
+  void grad_over_r_support(double* r2_f, const double* sup, unsigned n) const {
+    if (type != KernelType::CubicSpline) {
+      for (unsigned k = 0; k < n; ++k) r2_f[k] = grad_over_r_hinv(std::sqrt(r2_f[k]), 2.0 / sup[k]);
+      return;
+    }
+#pragma omp simd
+    for (unsigned k = 0; k < n; ++k) {
+      const double hinv = 2.0 / sup[k];
+      const double q = std::sqrt(r2_f[k]) * hinv;
+      const double h2 = hinv * hinv;
+      double s = cubic_sigma() * h2;
+      if constexpr (D == 1) s *= hinv;
+      else if constexpr (D == 2) s *= h2;
+      else s *= h2 * hinv;
+      const double inner = s * (-3.0 + 2.25 * q);
+      const double t = 2.0 - q;
+      const double outer = -s * 0.75 * t * t / (q > 0.0 ? q : 1.0);  // q >= 1 where it is taken
+      r2_f[k] = q >= 2.0 ? 0.0 : (q < 1.0 ? inner : outer);
+    }
   }
 
   /// (dW/dr) / r, 1/m^(D+2); multiply by x_i - x_j for grad_i W_ij. Finite at r = 0.

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/lanes.hpp"
 #include "core/tensor.hpp"
 #include "core/vec.hpp"
 
@@ -35,29 +36,27 @@ inline PairViscosity monaghan_viscosity(double hij, double vr, double r2, double
 }
 
 /// Rates pair: adds V_j (v_j - v_i) (x) grad W and V_j (x_j - x_i) (x) grad W to the transposed
-/// sums LsT[b][a] = L_ab, BsT[b][a] = B_ab (w = V_j f, dvji = v_j - v_i, dx = x_i - x_j).
+/// sums LsT[b][a] = L_ab, BsT[b][a] = B_ab (w = V_j f, dvji = v_j - v_i, dx = x_i - x_j; lanes
+/// beyond D carry what the records hold there and are never read).
 template <int D>
-inline void add_gradient_pair(const Vec<D>& dvji, const Vec<D>& dx, double w, double (&LsT)[D][D],
-                              double (&BsT)[D][D]) {
+inline void add_gradient_pair(const Lanes<D>& dvji, const Lanes<D>& dx, double w, Lanes<D> (&LsT)[D],
+                              Lanes<D> (&BsT)[D]) {
   for (int b = 0; b < D; ++b) {
     const double wdx = w * dx[b];
-    for (int a = 0; a < D; ++a) {
-      LsT[b][a] += dvji[a] * wdx;
-      BsT[b][a] -= dx[a] * wdx;
-    }
+    LsT[b] += dvji * wdx;
+    BsT[b] -= dx * wdx;
   }
 }
 
 /// Momentum pair: the acceleration of i per m_j f,
 ///   g = -Pi_ij dx + w_ij (A_i + A_j) dx,
-/// A_k = sigma_k B_k^-1 (column-major, D x D; r sigma axisymmetric; divided by eta_k^2 in the
-/// seed Eq. 6 form, where w_ij = 1) and w_ij = 1 / (eta_i eta_j) otherwise.
+/// A_k = sigma_k B_k^-1 (by columns; r sigma axisymmetric; divided by eta_k^2 in the seed Eq. 6
+/// form, where w_ij = 1) and w_ij = 1 / (eta_i eta_j) otherwise.
 template <int D>
-inline Vec<D> stress_pair_force(const double* Ai, const double* Aj, double w_ij, double visc, const Vec<D>& dx) {
-  Vec<D> g;
-  for (int a = 0; a < D; ++a) g[a] = -visc * dx[a];
-  for (int b = 0; b < D; ++b)
-    for (int a = 0; a < D; ++a) g[a] += w_ij * (Ai[b * D + a] + Aj[b * D + a]) * dx[b];
+inline Lanes<D> stress_pair_force(const Lanes<D> (&Ai)[D], const Lanes<D> (&Aj)[D], double w_ij, double visc,
+                                  const Lanes<D>& dx) {
+  Lanes<D> g = (-visc) * dx;
+  for (int b = 0; b < D; ++b) g += (w_ij * (Ai[b] + Aj[b])) * dx[b];
   return g;
 }
 
@@ -65,7 +64,7 @@ inline Vec<D> stress_pair_force(const double* Ai, const double* Aj, double w_ij,
 /// (eta_i eta_j) to g (R already carries the pair weight here: Ras = fn w_ij (R_i + R_j)) and
 /// returns its work rate dv . (Ras dx), which the caller shares half and half as heat.
 template <int D>
-inline double add_artificial_stress(const Sym3& Ras, const Vec<D>& dx, const Vec<D>& dv, Vec<D>& g) {
+inline double add_artificial_stress(const Sym3& Ras, const Lanes<D>& dx, const Lanes<D>& dv, Lanes<D>& g) {
   double work = 0.0;
   for (int a = 0; a < D; ++a) {
     double sa = 0.0;

@@ -27,43 +27,45 @@ void SphSystem<D>::internal_forces(double time) {
   // Per point (ghosts included): A_k = S_k B_k^-1 with S = sigma (r sigma axisymmetric), so a
   // pair's stress force is m_j (A_i + A_j) grad W / (eta_i eta_j) (seed Eq. 6 form: A_k / eta_k^2).
   const bool sq = opt_.rho_squared_form;
-  using MatD = std::array<double, D * D>;
-  // What the pair loop reads of a neighbour, A included, packed together (random access dominates).
+  using Rec = sph::ForcesRecord<D>;
+  // What the pair loop reads of a neighbour, A included, packed together (random access
+  // dominates): sph/pair_records.hpp.
   fpk_.resize(p.size());
-  ForcesPacked* const pk = fpk_.data();
+  Rec* const pk = fpk_.data();
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
-    ForcesPacked& pkk = pk[k];
-    pkk.x = p.x[k];
-    pkk.v = p.vp[k];
-    pkk.h = p.h[k];
-    pkk.c = p.pt.c[k];
-    pkk.eta = p.eta_w[k];
-    pkk.ieta = 1.0 / p.eta_w[k];
-    pkk.m = planar_mass(k);
-    pkk.q = p.visc_q[k < n ? k : p.ghost_source[k]];
+    double* const rd = pk[k].d;
+    for (int a = 0; a < D; ++a) { rd[Rec::kX + a] = p.x[k][a]; rd[Rec::kV + a] = p.vp[k][a]; }
+    rd[Rec::kH] = p.h[k];
+    rd[Rec::kC] = p.pt.c[k];
+    rd[Rec::kEta] = p.eta_w[k];
+    const double ieta_k = 1.0 / p.eta_w[k];
+    rd[Rec::kIeta] = ieta_k;
+    rd[Rec::kM] = planar_mass(k);
+    rd[Rec::kQ] = p.visc_q[k < n ? k : p.ghost_source[k]];
     Sym3 sg = p.pt.s[k];
     const bool er = p.pt.status[k] & kEroded;
     if (er) sg = Sym3{};
     const double pr = er ? 0.0 : p.pt.p[k];
     sg[0] -= pr; sg[1] -= pr; sg[2] -= pr;
     if (axi) sg *= std::abs(p.x[k][0]);
-    const double scale = sq ? pkk.ieta * pkk.ieta : 1.0;
+    const double scale = sq ? ieta_k * ieta_k : 1.0;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         double acc = 0.0;
         for (int c = 0; c < D; ++c) acc += sg(a, c) * p.Binv[k](c, b);
-        pkk.A[b * D + a] = acc * scale;  // column-major: the pair loop runs over contiguous a
+        pk[k].A(a, b) = acc * scale;  // by columns: the pair loop takes a column as one vector
       }
   }
   const uint32_t* const offs = nlist_.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {  // owned particles (the halo's forces are their owners')
-    Vec<D> acc{};
+    Lanes<D> acc{};
     double de = 0.0, de_visc = 0.0, mu_max = 0.0;
-    const Vec<D> xi = p.x[i], vi = p.vp[i];
+    const Lanes<D> xi = pk[i].x(), vi = pk[i].v();
     const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
-    const MatD Ai = pk[i].A;
+    Lanes<D> Ai[D];
+    for (int b = 0; b < D; ++b) Ai[b] = pk[i].A(b);
     const bool eroded_i = p.pt.status[i] & kEroded;
     if (!eval_[i]) {  // held (individual steps): the rates of its last evaluation
       p.a[i] = p.a_int[i];
@@ -87,42 +89,36 @@ void SphSystem<D>::internal_forces(double time) {
     for (uint32_t c = 0; c < cnt; ++c) {
       const uint32_t j = cj[c];
       const double f = cf[c];
-      const ForcesPacked& q = pk[j];
-      Vec<D> dx, dv;
-      double r2 = 0.0, vr = 0.0;
-      for (int d = 0; d < D; ++d) {
-        dx[d] = xi[d] - q.x[d];
-        dv[d] = vi[d] - q.v[d];
-      }
-      for (int d = 0; d < D; ++d) {
-        r2 += dx[d] * dx[d];
-        vr += dv[d] * dx[d];
-      }
+      const Rec& q = pk[j];
+      const Lanes<D> dx = xi - q.x(), dv = vi - q.v();
+      const double r2 = dot_lanes<D>(dx, dx), vr = dot_lanes<D>(dv, dx);
       sph::PairViscosity pv;
       if (vr < 0.0) {  // on approach only
-        const double qij = 0.5 * (pk[i].q + q.q);  // viscosity switch (1 without one)
-        pv = sph::monaghan_viscosity(0.5 * (hi + q.h), vr, r2, 0.5 * (ci + q.c), 0.5 * (eti + q.eta), alpha * qij,
-                                     beta * qij);
+        const double qij = 0.5 * (pk[i].q() + q.q());  // viscosity switch (1 without one)
+        pv = sph::monaghan_viscosity(0.5 * (hi + q.h()), vr, r2, 0.5 * (ci + q.c()), 0.5 * (eti + q.eta()),
+                                     alpha * qij, beta * qij);
         mu_max = std::max(mu_max, -pv.mu);
       }
       // Momentum in the (sigma_i + sigma_j) / (rho_i rho_j) form (Monaghan 1992 Eq. 3.4 family)
       // with corrected gradients: exactly conservative with the sigma:D energy, and free of the
       // spurious force a uniform pressure feels across a density jump in the seed Eq. 6 form.
-      const double w_ij = sq ? 1.0 : ieti * q.ieta;
-      const double mj = q.m;
-      Vec<D> g = sph::stress_pair_force<D>(Ai.data(), q.A.data(), w_ij, pv.visc, dx);
+      const double w_ij = sq ? 1.0 : ieti * q.ieta();
+      const double mj = q.m();
+      Lanes<D> Aj[D];
+      for (int b = 0; b < D; ++b) Aj[b] = q.A(b);
+      Lanes<D> g = sph::stress_pair_force<D>(Ai, Aj, w_ij, pv.visc, dx);
       if (as_i || (use_as && as_on_[j])) {
         // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
         const double r = std::sqrt(r2);
-        const double hinv = 2.0 / (hi + q.h);
+        const double hinv = 2.0 / (hi + q.h());
         const double fij = kernel_.shape(r * hinv) * inv_shape_dp;
         const double fn = sph::artificial_stress_factor(fij, as_n);
-        const Sym3 Ras = (fn * ieti * q.ieta) * (art_stress_[i] + art_stress_[j]);
+        const Sym3 Ras = (fn * ieti * q.ieta()) * (art_stress_[i] + art_stress_[j]);
         const double as_work = sph::add_artificial_stress<D>(Ras, dx, dv, g);
         de -= 0.5 * mj * f * as_work;  // its pair work, shared half and half: energy stays exact
       }
       const double mf = mj * f;
-      for (int a = 0; a < D; ++a) acc[a] += g[a] * mf;
+      acc += g * mf;
       // Viscous heating (the dissipative part of the pair work).
       if (pv.visc != 0.0) {
         de += 0.5 * mf * pv.visc * vr;
@@ -130,9 +126,9 @@ void SphSystem<D>::internal_forces(double time) {
       }
     }
     // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.
-    const double rho_w = axi ? eti / std::abs(xi[0]) : eti;
+    const double rho_w = axi ? eti / std::abs(p.x[i][0]) : eti;
     if (axi && !eroded_i) {
-      const double r = xi[0];
+      const double r = p.x[i][0];
       const double sig_tt = p.pt.s[i][2] - p.pt.p[i];
       acc[0] -= sig_tt / (rho_w * r);
     }
@@ -142,12 +138,12 @@ void SphSystem<D>::internal_forces(double time) {
     // A point eroding in this step has zero stress and still takes its share of the pair forces
     // and of the viscous heating (its partners feel the reactions).
     if (!eroded_i) de += stress_power(i);
-    p.a[i] = acc;
+    p.a[i] = to_vec<D>(acc);
     p.de[i] = de;
     if (individual_steps()) {  // the rates now held, and those they replace (hold_rates closes the span)
       a_old_[i] = p.a_int[i];
       de_old_[i] = p.de_int[i];
-      p.a_int[i] = acc;
+      p.a_int[i] = p.a[i];
       p.de_int[i] = de;
     }
     p.mu_max[i] = mu_max;

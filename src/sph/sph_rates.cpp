@@ -29,9 +29,9 @@ void SphSystem<D>::rates(double dt) {
       if ((p.ghost_flip[g] >> pi) & 1) p.vp[g][planes_[pi].axis] = -p.vp[g][planes_[pi].axis];
   }
   // What the pair loop reads of a neighbour, packed in one cache line (random access is the
-  // cost of this loop, not the arithmetic).
+  // cost of this loop, not the arithmetic): sph/pair_records.hpp.
   rpk_.resize(p.size());
-  RatesPacked* const pk = rpk_.data();
+  sph::RatesRecord<D>* const pk = rpk_.data();
   pair_j_.resize(nlist_.pair_count());
   pair_f_.resize(nlist_.pair_count());
   pair_n_.resize(n);  // read for owned particles only (the halo's sums are their owners')
@@ -43,7 +43,7 @@ void SphSystem<D>::rates(double dt) {
   active_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
-    pk[k] = RatesPacked{p.x[k], p.vp[k], p.h[k], planar_volume(k)};
+    pk[k] = sph::RatesRecord<D>(p.x[k], p.vp[k], p.h[k], planar_volume(k));
     const size_t src = k < n ? k : p.ghost_source[k];
     active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
   }
@@ -63,33 +63,42 @@ void SphSystem<D>::rates(double dt) {
     }
     // Transposed sums (LsT[b][a] = L_ab), so that the inner loop runs over contiguous a:
     // sum V_j (v_j - v_i) (x) grad W, sum V_j (x_j - x_i) (x) grad W.
-    double LsT[D][D] = {}, BsT[D][D] = {};
-    const Vec<D> xi = p.x[i], vi = p.vp[i];
+    Lanes<D> LsT[D] = {}, BsT[D] = {};
+    const Lanes<D> xi = pk[i].x(), vi = pk[i].v();
     const double hi = p.h[i];
     uint32_t* const cj = pair_j_.data() + offs[i];
     double* const cf = pair_f_.data() + offs[i];
-    uint32_t cnt = 0;
+    // Three passes, each pair's arithmetic as in one: the partners inside the support (r^2 held
+    // in cf), their kernel factors at once (vectorised: sqrt and divisions dominate), then the
+    // sums in partner order over those with f != 0.
+    thread_local std::vector<double> sup_of;
+    if (sup_of.size() < nlist_.neighbors(i).size()) sup_of.resize(2 * nlist_.neighbors(i).size());
+    uint32_t cand = 0;
     for (uint32_t j : nlist_.neighbors(i)) {
       if (!active_[j]) continue;
-      const RatesPacked& q = pk[j];
-      Vec<D> dx;
-      double r2 = 0.0;
-      for (int d = 0; d < D; ++d) {
-        dx[d] = xi[d] - q.x[d];
-        r2 += dx[d] * dx[d];
-      }
+      const sph::RatesRecord<D>& q = pk[j];
+      const Lanes<D> dx = xi - q.x();
+      const double r2 = dot_lanes<D>(dx, dx);
       // Outside the support 2 h_ij = h_i + h_j with a margin far above round-off: the exact
       // test of the kernel would give f = 0 too, so skipping sqrt and division changes nothing.
-      const double sup = hi + q.h;
+      const double sup = hi + q.h();
       if (r2 > sup * sup * (1.0 + 1e-9)) continue;
-      const double f = kernel_.grad_over_r_hinv(std::sqrt(r2), 2.0 / sup);
+      cj[cand] = j;
+      cf[cand] = r2;
+      sup_of[cand] = sup;
+      ++cand;
+    }
+    kernel_.grad_over_r_support(cf, sup_of.data(), cand);
+    uint32_t cnt = 0;
+    for (uint32_t c = 0; c < cand; ++c) {
+      const double f = cf[c];
       if (f == 0.0) continue;
+      const uint32_t j = cj[c];
       cj[cnt] = j;  // kept for the forces of this step (same x and h there)
       cf[cnt] = f;
       ++cnt;
-      Vec<D> dvji;
-      for (int d = 0; d < D; ++d) dvji[d] = q.v[d] - vi[d];
-      sph::add_gradient_pair<D>(dvji, dx, q.vol * f, LsT, BsT);
+      const sph::RatesRecord<D>& q = pk[j];
+      sph::add_gradient_pair<D>(q.v() - vi, xi - q.x(), q.vol() * f, LsT, BsT);
     }
     pair_n_[i] = cnt;
     Mat3 L;
@@ -141,14 +150,14 @@ void SphSystem<D>::density_diffusion_rates() {
   // one material only (a density jump between materials is physical). On strength materials.
   if (!(opt_.density_diffusion > 0.0)) return;
   rho_diff_.assign(p.n_real, 0.0);
-  const RatesPacked* const pk = rpk_.data();
+  const sph::RatesRecord<D>* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i] || !active_[i] || !strength_[p.material[i]]) continue;
     const double rhoi = p.pt.rho[i], hi = p.h[i], ci = p.pt.c[i];
     double acc = 0.0;
     for_same_material_pairs(i, [&](uint32_t j, double f) {
-      acc += 0.25 * (hi + p.h[j]) * (ci + p.pt.c[j]) * (p.pt.rho[j] - rhoi) * (-f) * pk[j].vol;
+      acc += 0.25 * (hi + p.h[j]) * (ci + p.pt.c[j]) * (p.pt.rho[j] - rhoi) * (-f) * pk[j].vol();
     });
     rho_diff_[i] = 2.0 * opt_.density_diffusion * acc;
   }
@@ -160,14 +169,14 @@ void SphSystem<D>::tension_pressure_average() {
   // the pair cache (h_ij as the rates), with the pressures the step began with. The mean of a
   // smooth field is kept to second order; a particle-scale (checkerboard) mode is averaged out.
   p_tension_.assign(p.n_real, 0.0);
-  const RatesPacked* const pk = rpk_.data();
+  const sph::RatesRecord<D>* const pk = rpk_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i]) continue;  // held: no material update reads it
-    const double w0 = pk[i].vol * kernel_.value(0.0, p.h[i]);
+    const double w0 = pk[i].vol() * kernel_.value(0.0, p.h[i]);
     double num = w0 * p.pt.p[i], den = w0;
     for_same_material_pairs(i, [&](uint32_t j, double) {
-      const double w = pk[j].vol * kernel_.value(norm(pk[i].x - pk[j].x), 0.5 * (p.h[i] + p.h[j]));
+      const double w = pk[j].vol() * kernel_.value(norm(p.x[i] - p.x[j]), 0.5 * (p.h[i] + p.h[j]));
       num += w * p.pt.p[j];
       den += w;
     });

@@ -15,6 +15,7 @@
 #include "parallel/comm.hpp"
 #include "solver/body.hpp"
 #include "sph/kernels.hpp"
+#include "sph/pair_records.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_options.hpp"
 
@@ -246,10 +247,8 @@ class SphSystem final : public Body<D> {
     }
   }
   // What the pair loops read of a neighbour, packed (random access is the cost of these loops).
-  struct alignas(64) RatesPacked { Vec<D> x, v; double h, vol; };
-  struct alignas(64) ForcesPacked { Vec<D> x, v; double h, c, eta, ieta, m, q; std::array<double, D * D> A; };
-  std::vector<RatesPacked> rpk_;
-  std::vector<ForcesPacked> fpk_;
+  std::vector<sph::RatesRecord<D>> rpk_;  // sph/pair_records.hpp
+  std::vector<sph::ForcesRecord<D>> fpk_;
 };
 
 }  // namespace bastion
