@@ -47,6 +47,15 @@ struct Kernel {
     else return t * t * t * t * (1.0 + 4.0 * u);
   }
 
+  /// shape(q) of the cubic spline with its branches as selects (the same bits), for loops that
+  /// evaluate several pairs at once.
+  static double cubic_shape(double q) {
+    const double inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    const double t = 2.0 - q;
+    const double outer = 0.25 * t * t * t;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
+  }
+
   /// W(r, h), 1/m^D.
   double value(double r, double h) const {
     if (type == KernelType::CubicSpline) {

@@ -28,11 +28,14 @@ struct PairViscosity {
   double visc = 0.0;
   double mu = 0.0;
 };
+/// Written without a branch (both divisors are positive, so computing them for a receding pair
+/// is harmless), so that a loop over a particle's pairs evaluates several at once.
 inline PairViscosity monaghan_viscosity(double hij, double vr, double r2, double cij, double etaij, double alpha,
                                         double beta) {
-  if (!(vr < 0.0)) return {};
   const double mu = hij * vr / (r2 + 0.01 * hij * hij);
-  return {(-alpha * cij * mu + beta * mu * mu) / etaij, mu};
+  const double visc = (-alpha * cij * mu + beta * mu * mu) / etaij;
+  const bool on = vr < 0.0;
+  return {on ? visc : 0.0, on ? mu : 0.0};
 }
 
 /// Rates pair: adds V_j (v_j - v_i) (x) grad W and V_j (x_j - x_i) (x) grad W to the transposed
@@ -61,18 +64,15 @@ inline Lanes<D> stress_pair_force(const Lanes<D> (&Ai)[D], const Lanes<D> (&Aj)[
 }
 
 /// Artificial stress pair term (Monaghan 2000, Gray et al. 2001): adds f_ij^n (R_i + R_j) dx /
-/// (eta_i eta_j) to g (R already carries the pair weight here: Ras = fn w_ij (R_i + R_j)) and
-/// returns its work rate dv . (Ras dx), which the caller shares half and half as heat.
+/// (eta_i eta_j) to g, with s = f_ij^n w_ij the pair weight and R_i, R_j by columns, and returns
+/// its work rate dv . ((R_i + R_j) s dx), which the caller shares half and half as heat.
 template <int D>
-inline double add_artificial_stress(const Sym3& Ras, const Lanes<D>& dx, const Lanes<D>& dv, Lanes<D>& g) {
-  double work = 0.0;
-  for (int a = 0; a < D; ++a) {
-    double sa = 0.0;
-    for (int b = 0; b < D; ++b) sa += Ras(a, b) * dx[b];
-    g[a] += sa;
-    work += dv[a] * sa;
-  }
-  return work;
+inline double add_artificial_stress(const Lanes<D>* Ri, const Lanes<D>* Rj, double s, const Lanes<D>& dx,
+                                    const Lanes<D>& dv, Lanes<D>& g) {
+  Lanes<D> sa{};
+  for (int b = 0; b < D; ++b) sa += (s * (Ri[b] + Rj[b])) * dx[b];
+  g += sa;
+  return dot_lanes<D>(dv, sa);
 }
 
 /// f_ij^n of the artificial stress, f_ij = W(r) / W(dp) (n = 4 without pow).

@@ -2,11 +2,26 @@
 // pair cache of the rates stage. Pair terms: sph/pair_physics.hpp.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sph/pair_physics.hpp"
 #include "sph/sph_system.hpp"
 
 namespace bastion {
+
+namespace {
+// A particle's pair scalars between the passes of the forces loop (one per thread, grown to the
+// largest partner count seen).
+struct ForcesScratch {
+  std::vector<double> r2, vr, hs, cs, es, qs, visc, mu, fn;  // hs, cs, es, qs: sums of i's and j's
+  std::vector<uint8_t> as;                                     // artificial stress on for the pair
+  void resize(size_t n) {
+    if (r2.size() >= n) return;
+    for (auto* v : {&r2, &vr, &hs, &cs, &es, &qs, &visc, &mu, &fn}) v->resize(2 * n);
+    as.resize(2 * n);
+  }
+};
+}  // namespace
 
 template <int D>
 void SphSystem<D>::internal_forces(double time) {
@@ -32,6 +47,7 @@ void SphSystem<D>::internal_forces(double time) {
   // dominates): sph/pair_records.hpp.
   fpk_.resize(p.size());
   Rec* const pk = fpk_.data();
+  if (use_as) as_cols_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < p.size(); ++k) {
     double* const rd = pk[k].d;
@@ -43,6 +59,9 @@ void SphSystem<D>::internal_forces(double time) {
     rd[Rec::kIeta] = ieta_k;
     rd[Rec::kM] = planar_mass(k);
     rd[Rec::kQ] = p.visc_q[k < n ? k : p.ghost_source[k]];
+    if (use_as)  // R_k by columns, as the pair term takes it
+      for (int b = 0; b < D; ++b)
+        for (int a = 0; a < kLaneWidth<D>; ++a) as_cols_[k][b][a] = a < D ? art_stress_[k](a, b) : 0.0;
     Sym3 sg = p.pt.s[k];
     const bool er = p.pt.status[k] & kEroded;
     if (er) sg = Sym3{};
@@ -86,19 +105,57 @@ void SphSystem<D>::internal_forces(double time) {
     const double* const cf = pair_f_.data() + offs[i];
     const uint32_t cnt = pair_n_[i];
     const bool as_i = use_as && as_on_[i];
+    // Three passes, each pair's arithmetic as in one: the pair means a partner needs (gathered),
+    // the viscosity and artificial-stress factors of all of them at once (vectorised: the
+    // divisions, square roots and kernel shapes), then the sums in partner order.
+    thread_local ForcesScratch sc;
+    sc.resize(cnt);
+    bool any_as = false;
+    for (uint32_t c = 0; c < cnt; ++c) {
+      const uint32_t j = cj[c];
+      const Rec& q = pk[j];
+      const Lanes<D> dx = xi - q.x(), dv = vi - q.v();
+      sc.r2[c] = dot_lanes<D>(dx, dx);
+      sc.vr[c] = dot_lanes<D>(dv, dx);
+      sc.hs[c] = hi + q.h();
+      sc.cs[c] = ci + q.c();
+      sc.es[c] = eti + q.eta();
+      sc.qs[c] = pk[i].q() + q.q();
+      const bool as_pair = as_i || (use_as && as_on_[j]);
+      sc.as[c] = as_pair;
+      any_as = any_as || as_pair;
+    }
+#pragma omp simd
+    for (uint32_t c = 0; c < cnt; ++c) {
+      const double qij = 0.5 * sc.qs[c];  // viscosity switch (1 without one); on approach only
+      const sph::PairViscosity pv = sph::monaghan_viscosity(0.5 * sc.hs[c], sc.vr[c], sc.r2[c], 0.5 * sc.cs[c],
+                                                            0.5 * sc.es[c], alpha * qij, beta * qij);
+      sc.visc[c] = pv.visc;
+      sc.mu[c] = pv.mu;
+    }
+    if (any_as) {
+      // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
+      const bool cubic = kernel_.type == KernelType::CubicSpline;
+      if (cubic && as_n == 4.0) {
+#pragma omp simd
+        for (uint32_t c = 0; c < cnt; ++c) {
+          const double fij = Kernel<D>::cubic_shape(std::sqrt(sc.r2[c]) * (2.0 / sc.hs[c])) * inv_shape_dp;
+          sc.fn[c] = sph::artificial_stress_factor(fij, 4.0);
+        }
+      } else {
+        for (uint32_t c = 0; c < cnt; ++c) {
+          const double fij = kernel_.shape(std::sqrt(sc.r2[c]) * (2.0 / sc.hs[c])) * inv_shape_dp;
+          sc.fn[c] = sph::artificial_stress_factor(fij, as_n);
+        }
+      }
+    }
     for (uint32_t c = 0; c < cnt; ++c) {
       const uint32_t j = cj[c];
       const double f = cf[c];
       const Rec& q = pk[j];
       const Lanes<D> dx = xi - q.x(), dv = vi - q.v();
-      const double r2 = dot_lanes<D>(dx, dx), vr = dot_lanes<D>(dv, dx);
-      sph::PairViscosity pv;
-      if (vr < 0.0) {  // on approach only
-        const double qij = 0.5 * (pk[i].q() + q.q());  // viscosity switch (1 without one)
-        pv = sph::monaghan_viscosity(0.5 * (hi + q.h()), vr, r2, 0.5 * (ci + q.c()), 0.5 * (eti + q.eta()),
-                                     alpha * qij, beta * qij);
-        mu_max = std::max(mu_max, -pv.mu);
-      }
+      const double vr = sc.vr[c], visc = sc.visc[c];
+      mu_max = std::max(mu_max, -sc.mu[c]);  // mu = 0 on a receding pair: mu_max stays
       // Momentum in the (sigma_i + sigma_j) / (rho_i rho_j) form (Monaghan 1992 Eq. 3.4 family)
       // with corrected gradients: exactly conservative with the sigma:D energy, and free of the
       // spurious force a uniform pressure feels across a density jump in the seed Eq. 6 form.
@@ -106,23 +163,18 @@ void SphSystem<D>::internal_forces(double time) {
       const double mj = q.m();
       Lanes<D> Aj[D];
       for (int b = 0; b < D; ++b) Aj[b] = q.A(b);
-      Lanes<D> g = sph::stress_pair_force<D>(Ai, Aj, w_ij, pv.visc, dx);
-      if (as_i || (use_as && as_on_[j])) {
-        // Artificial stress: f_ij = W(r) / W(dp), dp = h / h_factor the particle spacing.
-        const double r = std::sqrt(r2);
-        const double hinv = 2.0 / (hi + q.h());
-        const double fij = kernel_.shape(r * hinv) * inv_shape_dp;
-        const double fn = sph::artificial_stress_factor(fij, as_n);
-        const Sym3 Ras = (fn * ieti * q.ieta()) * (art_stress_[i] + art_stress_[j]);
-        const double as_work = sph::add_artificial_stress<D>(Ras, dx, dv, g);
+      Lanes<D> g = sph::stress_pair_force<D>(Ai, Aj, w_ij, visc, dx);
+      if (sc.as[c]) {
+        const double as_work =
+            sph::add_artificial_stress<D>(as_cols_[i].data(), as_cols_[j].data(), sc.fn[c] * ieti * q.ieta(), dx, dv, g);
         de -= 0.5 * mj * f * as_work;  // its pair work, shared half and half: energy stays exact
       }
       const double mf = mj * f;
       acc += g * mf;
       // Viscous heating (the dissipative part of the pair work).
-      if (pv.visc != 0.0) {
-        de += 0.5 * mf * pv.visc * vr;
-        de_visc += 0.5 * mf * pv.visc * vr;
+      if (visc != 0.0) {
+        de += 0.5 * mf * visc * vr;
+        de_visc += 0.5 * mf * visc * vr;
       }
     }
     // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.

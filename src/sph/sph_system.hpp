@@ -166,6 +166,7 @@ class SphSystem final : public Body<D> {
   NeighborList<D> nlist_;
   std::vector<Sym3> art_stress_;  // R_i of Gray et al. 2001 (already divided by eta^2), per point
   std::vector<uint8_t> as_on_;     // per point: artificial stress non-zero
+  std::vector<std::array<Lanes<D>, D>> as_cols_;  // art_stress_ by columns, for the forces' pair loop
   std::vector<uint8_t> strength_;  // per material: has a strength model
   std::vector<uint8_t> switch_on_; // per material: the viscosity switch acts (sph/viscosity_switch.hpp)
   std::vector<uint8_t> active_;    // per point (ghosts too): in this step's pair sums (not eroded when rates began)
