@@ -15,10 +15,14 @@ namespace {
 struct ForcesScratch {
   std::vector<double> r2, vr, hs, cs, es, qs, visc, mu, fn;  // hs, cs, es, qs: sums of i's and j's
   std::vector<uint8_t> as;                                     // artificial stress on for the pair
-  void resize(size_t n) {
-    if (r2.size() >= n) return;
-    for (auto* v : {&r2, &vr, &hs, &cs, &es, &qs, &visc, &mu, &fn}) v->resize(2 * n);
-    as.resize(2 * n);
+  struct Arrays { double *r2, *vr, *hs, *cs, *es, *qs, *visc, *mu, *fn; uint8_t* as; };
+  Arrays arrays(size_t n) {
+    if (r2.size() < n) {
+      for (auto* v : {&r2, &vr, &hs, &cs, &es, &qs, &visc, &mu, &fn}) v->resize(2 * n);
+      as.resize(2 * n);
+    }
+    return {r2.data(), vr.data(), hs.data(), cs.data(), es.data(), qs.data(), visc.data(), mu.data(), fn.data(),
+            as.data()};
   }
 };
 }  // namespace
@@ -77,6 +81,7 @@ void SphSystem<D>::internal_forces(double time) {
       }
   }
   const uint32_t* const offs = nlist_.offsets().data();
+  const uint8_t* const as_flag = as_on_.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {  // owned particles (the halo's forces are their owners')
     Lanes<D> acc{};
@@ -104,12 +109,12 @@ void SphSystem<D>::internal_forces(double time) {
     const uint32_t* const cj = pair_j_.data() + offs[i];
     const double* const cf = pair_f_.data() + offs[i];
     const uint32_t cnt = pair_n_[i];
-    const bool as_i = use_as && as_on_[i];
+    const bool as_i = use_as && as_flag[i];
     // Three passes, each pair's arithmetic as in one: the pair means a partner needs (gathered),
     // the viscosity and artificial-stress factors of all of them at once (vectorised: the
     // divisions, square roots and kernel shapes), then the sums in partner order.
-    thread_local ForcesScratch sc;
-    sc.resize(cnt);
+    thread_local ForcesScratch scratch;
+    const ForcesScratch::Arrays sc = scratch.arrays(cnt);  // raw pointers: no reload after a byte store
     bool any_as = false;
     for (uint32_t c = 0; c < cnt; ++c) {
       const uint32_t j = cj[c];
@@ -121,7 +126,7 @@ void SphSystem<D>::internal_forces(double time) {
       sc.cs[c] = ci + q.c();
       sc.es[c] = eti + q.eta();
       sc.qs[c] = pk[i].q() + q.q();
-      const bool as_pair = as_i || (use_as && as_on_[j]);
+      const bool as_pair = as_i || (use_as && as_flag[j]);
       sc.as[c] = as_pair;
       any_as = any_as || as_pair;
     }

@@ -73,6 +73,7 @@ void SphSystem<D>::rates(double dt) {
     // sums in partner order over those with f != 0.
     thread_local std::vector<double> sup_of;
     if (sup_of.size() < nlist_.neighbors(i).size()) sup_of.resize(2 * nlist_.neighbors(i).size());
+    double* const sup_i = sup_of.data();
     uint32_t cand = 0;
     for (uint32_t j : nlist_.neighbors(i)) {
       if (!active_[j]) continue;
@@ -85,10 +86,10 @@ void SphSystem<D>::rates(double dt) {
       if (r2 > sup * sup * (1.0 + 1e-9)) continue;
       cj[cand] = j;
       cf[cand] = r2;
-      sup_of[cand] = sup;
+      sup_i[cand] = sup;
       ++cand;
     }
-    kernel_.grad_over_r_support(cf, sup_of.data(), cand);
+    kernel_.grad_over_r_support(cf, sup_i, cand);
     uint32_t cnt = 0;
     for (uint32_t c = 0; c < cand; ++c) {
       const double f = cf[c];
