@@ -22,7 +22,15 @@ if(BASTION_PORTABLE)
 else()
   set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -ffp-contract=off -fno-math-errno -DNDEBUG")
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# EIGEN_DONT_VECTORIZE: Eigen's small fixed-size products and reductions in scalar code. Vectorised,
+# Eigen rounds differently by target: with AVX-512 it multiplies-and-adds in one rounding (its
+# packets use FMA whatever -ffp-contract says) and its reductions' order follows the packet width,
+# so a native build differed from the portable one at round-off (docs/validation.md, Speed).
+add_compile_definitions(EIGEN_DONT_VECTORIZE)
+# -Wno-psabi: the 4-lane vectors of core/lanes.hpp pass between inline functions of one build;
+# without AVX (portable, sanitizer builds) the compilers warn that their calling convention differs
+# from an AVX build's, which no interface here depends on.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-psabi)
 
 # `make test-sanitize` and `make fuzz` (one build, clang): every target with AddressSanitizer +
 # UndefinedBehaviorSanitizer; a UB report aborts (no recovery), so it cannot scroll by unnoticed.

@@ -16,7 +16,6 @@
 namespace bastion {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 
 template <int D>
@@ -32,11 +31,6 @@ SphSystem<D>::SphSystem(SphOptions opt, std::vector<std::shared_ptr<const Materi
   for (auto s : strength_)
     switch_on_.push_back(opt_.viscosity_switch == ViscositySwitch::All ||
                          (opt_.viscosity_switch == ViscositySwitch::Solids && s));
-}
-
-template <int D>
-double SphSystem<D>::planar_mass(size_t i) const {
-  return opt_.axisymmetric ? p.m[i] / kTwoPi : p.m[i];
 }
 
 template <int D>

@@ -7,6 +7,7 @@
 // docs/theory.md (planar sums on eta = r rho with S = r sigma, plus hoop terms).
 #include <array>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -130,7 +131,7 @@ class SphSystem final : public Body<D> {
   const std::vector<double>& body_h_max_ratio() const { return body_h_max_; }
   /// Planar density eta (rho, or |r| rho axisymmetric) and planar mass of point i.
   double eta(size_t i) const { return opt_.axisymmetric ? std::abs(p.x[i][0]) * p.pt.rho[i] : p.pt.rho[i]; }
-  double planar_mass(size_t i) const;
+  double planar_mass(size_t i) const { return opt_.axisymmetric ? p.m[i] / (2.0 * std::numbers::pi) : p.m[i]; }
   /// Planar "volume" m/eta of point i (m^D in the plane of the sums).
   double planar_volume(size_t i) const { return planar_mass(i) / eta(i); }
   /// Label for messages: "particle 12 (body left, material gas)".
