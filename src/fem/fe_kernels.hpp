@@ -39,6 +39,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/lanes.hpp"
+
 namespace bastion::fe {
 
 // Reference coordinates of the nodes, VTK order.
@@ -107,63 +109,77 @@ inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z
 inline V3 comb(double s, const V3& a, double t, const V3& b) {
   return {s * a.x + t * b.x, s * a.y + t * b.y, s * a.z + t * b.z};
 }
+/// cross(a, b) of the x, y, z lanes (lane 3: 0 for inputs with 0 there), the products and
+/// difference of each component in cross's order.
+inline Lanes<3> cross_lanes(const Lanes<3>& a, const Lanes<3>& b) {
+#if defined(__clang__)
+  const Lanes<3> a1 = __builtin_shufflevector(a, a, 1, 2, 0, 3), b1 = __builtin_shufflevector(b, b, 2, 0, 1, 3);
+  const Lanes<3> a2 = __builtin_shufflevector(a, a, 2, 0, 1, 3), b2 = __builtin_shufflevector(b, b, 1, 2, 0, 3);
+#else
+  typedef long long Idx __attribute__((vector_size(32)));
+  const Lanes<3> a1 = __builtin_shuffle(a, Idx{1, 2, 0, 3}), b1 = __builtin_shuffle(b, Idx{2, 0, 1, 3});
+  const Lanes<3> a2 = __builtin_shuffle(a, Idx{2, 0, 1, 3}), b2 = __builtin_shuffle(b, Idx{1, 2, 0, 3});
+#endif
+  return a1 * b1 - a2 * b2;
+}
+/// dot(a, b) of the x, y, z lanes, in dot's order ((x + y) + z, no leading zero).
+inline double dot_xyz(const Lanes<3>& a, const Lanes<3>& b) {
+  const Lanes<3> ab = a * b;
+  return ab[0] + ab[1] + ab[2];
+}
 }  // namespace detail
 
 /// x, y, z: node coordinates in VTK order. With hourglass = false only vol and b are set.
 inline HexGeom hex_geometry(const double x[8], const double y[8], const double z[8], bool hourglass = true) {
-  using detail::V3;
+  // In lanes (core/lanes.hpp: x, y, z and an unused fourth lane), each lane doing its
+  // component's operations in the order of the component-wise form (detail::V3), so the bits
+  // are those of that form.
+  using L = Lanes<3>;
   HexGeom g;
   // a_k = (1/8) sum_I phi_k(I) x_I for k = 1..6 (a0 and a7 are not needed for V and B; a7 for gamma).
-  V3 a[8] = {};
+  L a[8] = {};
   for (int I = 0; I < 8; ++I) {
     const double xi = kHexXi[I], et = kHexEta[I], ze = kHexZeta[I];
     const double ph[8] = {1.0, xi, et, ze, xi * et, et * ze, ze * xi, xi * et * ze};
-    for (int k = 1; k < 8; ++k) {
-      a[k].x += ph[k] * x[I];
-      a[k].y += ph[k] * y[I];
-      a[k].z += ph[k] * z[I];
-    }
+    const L X = {x[I], y[I], z[I], 0.0};
+    for (int k = 1; k < 8; ++k) a[k] += ph[k] * X;
   }
-  for (int k = 1; k < 8; ++k) a[k] = {0.125 * a[k].x, 0.125 * a[k].y, 0.125 * a[k].z};
-  using detail::comb;
-  using detail::cross;
+  for (int k = 1; k < 8; ++k) a[k] = 0.125 * a[k];
+  using detail::cross_lanes;
+  using detail::dot_xyz;
   const double t = 8.0 / 3.0;
-  const V3 c23 = cross(a[2], a[3]), c31 = cross(a[3], a[1]), c12 = cross(a[1], a[2]);
-  const V3 c46 = cross(a[4], a[6]), c45 = cross(a[4], a[5]), c56 = cross(a[5], a[6]);
-  g.vol = 8.0 * detail::dot(a[1], c23) + t * (detail::dot(a[1], c46) - detail::dot(a[2], c45) - detail::dot(a[3], c56));
-  // dV/da_k, already times 1/8 (the chain-rule factor).
-  V3 d[7];
-  d[1] = comb(1.0, c23, 1.0 / 3.0, c46);
-  d[2] = comb(1.0, c31, -1.0 / 3.0, c45);
-  d[3] = comb(1.0, c12, -1.0 / 3.0, c56);
-  d[4] = comb(1.0 / 3.0, cross(a[6], a[1]), -1.0 / 3.0, cross(a[5], a[2]));
-  d[5] = comb(-1.0 / 3.0, cross(a[2], a[4]), -1.0 / 3.0, cross(a[6], a[3]));
-  d[6] = comb(1.0 / 3.0, cross(a[1], a[4]), -1.0 / 3.0, cross(a[3], a[5]));
+  const L c23 = cross_lanes(a[2], a[3]), c31 = cross_lanes(a[3], a[1]), c12 = cross_lanes(a[1], a[2]);
+  const L c46 = cross_lanes(a[4], a[6]), c45 = cross_lanes(a[4], a[5]), c56 = cross_lanes(a[5], a[6]);
+  g.vol = 8.0 * dot_xyz(a[1], c23) + t * (dot_xyz(a[1], c46) - dot_xyz(a[2], c45) - dot_xyz(a[3], c56));
+  // dV/da_k, already times 1/8 (the chain-rule factor): s a + t b.
+  L d[7];
+  d[1] = 1.0 * c23 + (1.0 / 3.0) * c46;
+  d[2] = 1.0 * c31 + (-1.0 / 3.0) * c45;
+  d[3] = 1.0 * c12 + (-1.0 / 3.0) * c56;
+  d[4] = (1.0 / 3.0) * cross_lanes(a[6], a[1]) + (-1.0 / 3.0) * cross_lanes(a[5], a[2]);
+  d[5] = (-1.0 / 3.0) * cross_lanes(a[2], a[4]) + (-1.0 / 3.0) * cross_lanes(a[6], a[3]);
+  d[6] = (1.0 / 3.0) * cross_lanes(a[1], a[4]) + (-1.0 / 3.0) * cross_lanes(a[3], a[5]);
   for (int I = 0; I < 8; ++I) {
     const double xi = kHexXi[I], et = kHexEta[I], ze = kHexZeta[I];
     const double ph[7] = {0.0, xi, et, ze, xi * et, et * ze, ze * xi};
-    double bx = 0.0, by = 0.0, bz = 0.0;
-    for (int k = 1; k < 7; ++k) {
-      bx += d[k].x * ph[k];
-      by += d[k].y * ph[k];
-      bz += d[k].z * ph[k];
-    }
-    g.b[0][I] = bx;
-    g.b[1][I] = by;
-    g.b[2][I] = bz;
+    L bI = {};
+    for (int k = 1; k < 7; ++k) bI += d[k] * ph[k];
+    g.b[0][I] = bI[0];
+    g.b[1][I] = bI[1];
+    g.b[2][I] = bI[2];
   }
   for (int m = 0; m < 4; ++m) {
-    g.ahg[m][0] = a[4 + m].x;
-    g.ahg[m][1] = a[4 + m].y;
-    g.ahg[m][2] = a[4 + m].z;
+    g.ahg[m][0] = a[4 + m][0];
+    g.ahg[m][1] = a[4 + m][1];
+    g.ahg[m][2] = a[4 + m][2];
   }
   if (hourglass) {
     // gamma_aI = Gamma_aI - (8 a_k . B_I) / V, k = 4, 5, 6, 7 for the modes xi eta, eta zeta, zeta xi, xi eta zeta.
     const double s = g.vol != 0.0 ? 8.0 / g.vol : 0.0;
     for (int m = 0; m < 4; ++m) {
-      const V3& ak = a[4 + m];
+      const L& ak = a[4 + m];
       for (int I = 0; I < 8; ++I)
-        g.gamma[m][I] = kHexHg[m][I] - s * (ak.x * g.b[0][I] + ak.y * g.b[1][I] + ak.z * g.b[2][I]);
+        g.gamma[m][I] = kHexHg[m][I] - s * (ak[0] * g.b[0][I] + ak[1] * g.b[1][I] + ak[2] * g.b[2][I]);
     }
   }
   return g;
