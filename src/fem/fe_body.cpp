@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/lanes.hpp"
 #include "fem/fe_body_detail.hpp"
 #include "fem/fe_geometry_cache.hpp"
 #include "fem/fe_kernels.hpp"
@@ -320,12 +321,10 @@ void FeBody<D>::rates(double dt) {
           }
           const double iv = 1.0 / g.vol;
           Mat3 L;
-          for (int j = 0; j < 3; ++j) {
-            double l0 = 0.0, l1 = 0.0, l2 = 0.0;
-            for (int c = 0; c < 8; ++c) {
-              l0 += vx[c] * g.b[j][c]; l1 += vy[c] * g.b[j][c]; l2 += vz[c] * g.b[j][c];
-            }
-            L(0, j) = l0 * iv; L(1, j) = l1 * iv; L(2, j) = l2 * iv;
+          for (int j = 0; j < 3; ++j) {  // column j: sum_c v_c B_jc in lanes (x, y, z), in c order
+            Lanes<3> l = {};
+            for (int c = 0; c < 8; ++c) l += Lanes<3>{vx[c], vy[c], vz[c], 0.0} * g.b[j][c];
+            L(0, j) = l[0] * iv; L(1, j) = l[1] * iv; L(2, j) = l[2] * iv;
           }
           double* const gc = geom + fe::kHexGeomStride * e;
           fe::store_hex_geometry(gc, g);
