@@ -29,7 +29,6 @@ template <int D> inline Lanes<D> load_lanes(const double* p) {
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-template <int D> inline void store_lanes(double* p, const Lanes<D>& v) { std::memcpy(p, &v, sizeof v); }
 
 /// The D components of a Lanes<D> as a Vec<D>.
 template <int D> inline Vec<D> to_vec(const Lanes<D>& v) {

@@ -106,9 +106,6 @@ struct V3 {
 };
 inline V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline V3 comb(double s, const V3& a, double t, const V3& b) {
-  return {s * a.x + t * b.x, s * a.y + t * b.y, s * a.z + t * b.z};
-}
 /// cross(a, b) of the x, y, z lanes (lane 3: 0 for inputs with 0 there), the products and
 /// difference of each component in cross's order.
 inline Lanes<3> cross_lanes(const Lanes<3>& a, const Lanes<3>& b) {

@@ -35,11 +35,7 @@ struct Kernel {
 
   /// Unnormalised shape w(r/h) (W = sigma_D / h^D w): ratios W(r)/W(r0) at one h need only this.
   double shape(double q) const {
-    if (type == KernelType::CubicSpline) {
-      if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-      if (q < 2.0) { const double t = 2.0 - q; return 0.25 * t * t * t; }
-      return 0.0;
-    }
+    if (type == KernelType::CubicSpline) return cubic_shape(q);
     const double u = 0.5 * q;
     if (u >= 1.0) return 0.0;
     const double t = 1.0 - u;
@@ -47,8 +43,8 @@ struct Kernel {
     else return t * t * t * t * (1.0 + 4.0 * u);
   }
 
-  /// shape(q) of the cubic spline with its branches as selects (the same bits), for loops that
-  /// evaluate several pairs at once.
+  /// shape(q) of the cubic spline, its branches as selects so that loops over several pairs
+  /// vectorise it.
   static double cubic_shape(double q) {
     const double inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
     const double t = 2.0 - q;
@@ -73,46 +69,38 @@ struct Kernel {
   }
 
   /// grad_over_r with the inverse smoothing length given (the SPH loops' hot path: no division
-  /// in the cubic branch).
+  /// in the cubic branch's inner part).
   double grad_over_r_hinv(double r, double hinv) const {
-    if (type == KernelType::CubicSpline) {
-      const double q = r * hinv;
-      if (q >= 2.0) return 0.0;
-      const double h2 = hinv * hinv;
-      double s = cubic_sigma() * h2;
-      if constexpr (D == 1) s *= hinv;
-      else if constexpr (D == 2) s *= h2;
-      else s *= h2 * hinv;
-      if (q < 1.0) return s * (-3.0 + 2.25 * q);
-      const double t = 2.0 - q;
-      return q > 0.0 ? -s * 0.75 * t * t / q : 0.0;
-    }
+    if (type == KernelType::CubicSpline) return cubic_grad_over_r_hinv(r, hinv);
     return grad_over_r(r, 1.0 / hinv);
   }
 
+  /// The cubic spline's grad_over_r_hinv, its branches as selects so that loops over several
+  /// pairs vectorise it (the division is made for every q, by 1 where its value is not taken).
+  /// 0 for q >= 2 and for a NaN r, as the branches gave.
+  static double cubic_grad_over_r_hinv(double r, double hinv) {
+    const double q = r * hinv;
+    const double h2 = hinv * hinv;
+    double s = cubic_sigma() * h2;
+    if constexpr (D == 1) s *= hinv;
+    else if constexpr (D == 2) s *= h2;
+    else s *= h2 * hinv;
+    const double inner = s * (-3.0 + 2.25 * q);
+    const double t = 2.0 - q;
+    const double outer = -s * 0.75 * t * t / (q > 0.0 ? q : 1.0);
+    return q >= 2.0 ? 0.0 : (q < 1.0 ? inner : (q > 0.0 ? outer : 0.0));
+  }
+
   /// f[k] = grad_over_r_hinv(sqrt(r2[k]), 2 / sup[k]) for k < n, written over f in place of r2
-  /// (sup = h_i + h_j, m): the same bits as the one-pair call, with the cubic spline's branches
-  /// as selects so that the compiler takes several pairs per instruction (the square root and
-  /// the two divisions are the cost of a pair in the rates loop).
+  /// (sup = h_i + h_j, m), vectorised for the cubic spline (the square root and the two
+  /// divisions are the cost of a pair in the rates loop).
   void grad_over_r_support(double* r2_f, const double* sup, unsigned n) const {
     if (type != KernelType::CubicSpline) {
       for (unsigned k = 0; k < n; ++k) r2_f[k] = grad_over_r_hinv(std::sqrt(r2_f[k]), 2.0 / sup[k]);
       return;
     }
 #pragma omp simd
-    for (unsigned k = 0; k < n; ++k) {
-      const double hinv = 2.0 / sup[k];
-      const double q = std::sqrt(r2_f[k]) * hinv;
-      const double h2 = hinv * hinv;
-      double s = cubic_sigma() * h2;
-      if constexpr (D == 1) s *= hinv;
-      else if constexpr (D == 2) s *= h2;
-      else s *= h2 * hinv;
-      const double inner = s * (-3.0 + 2.25 * q);
-      const double t = 2.0 - q;
-      const double outer = -s * 0.75 * t * t / (q > 0.0 ? q : 1.0);  // q >= 1 where it is taken
-      r2_f[k] = q >= 2.0 ? 0.0 : (q < 1.0 ? inner : outer);
-    }
+    for (unsigned k = 0; k < n; ++k) r2_f[k] = cubic_grad_over_r_hinv(std::sqrt(r2_f[k]), 2.0 / sup[k]);
   }
 
   /// (dW/dr) / r, 1/m^(D+2); multiply by x_i - x_j for grad_i W_ij. Finite at r = 0.

@@ -87,7 +87,7 @@ void SphSystem<D>::internal_forces(double time) {
     Lanes<D> acc{};
     double de = 0.0, de_visc = 0.0, mu_max = 0.0;
     const Lanes<D> xi = pk[i].x(), vi = pk[i].v();
-    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti;
+    const double hi = p.h[i], ci = p.pt.c[i], eti = p.eta_w[i], ieti = 1.0 / eti, qi = pk[i].q();
     Lanes<D> Ai[D];
     for (int b = 0; b < D; ++b) Ai[b] = pk[i].A(b);
     const bool eroded_i = p.pt.status[i] & kEroded;
@@ -125,7 +125,7 @@ void SphSystem<D>::internal_forces(double time) {
       sc.hs[c] = hi + q.h();
       sc.cs[c] = ci + q.c();
       sc.es[c] = eti + q.eta();
-      sc.qs[c] = pk[i].q() + q.q();
+      sc.qs[c] = qi + q.q();
       const bool as_pair = as_i || (use_as && as_flag[j]);
       sc.as[c] = as_pair;
       any_as = any_as || as_pair;
