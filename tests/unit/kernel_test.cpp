@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
@@ -164,6 +165,35 @@ TYPED_TEST(KernelTest, GradientMatchesCentralDifferenceOfValue) {
     EXPECT_NEAR(h * W.grad_over_r(h, h), fd, 1e-8 * max_slope);
     EXPECT_TRUE(std::isfinite(W.grad_over_r(0.0, h)));
     EXPECT_LT(W.grad_over_r(0.0, h), 0.0);
+  }
+}
+
+// The rates loop's batch (grad_over_r_support, vectorised for the cubic spline) must give the
+// one-pair call's bits, knots and the support's edge included, 0 beyond it and for a NaN
+// distance; and the inverse-h form must agree with grad_over_r to round-off.
+TYPED_TEST(KernelTest, BatchGradientGivesTheOnePairBits) {
+  const auto W = TestFixture::kernel();
+  std::vector<double> r2, sup;
+  for (double hs : {2.0, 0.026, 0.031}) {  // h_i + h_j, m
+    const double h = 0.5 * hs;
+    for (int k = 0; k <= 450; ++k) { r2.push_back(std::pow(k * h / 200.0, 2)); sup.push_back(hs); }
+    for (double q : {0.0, 1.0, 2.0}) { r2.push_back(q * h * q * h); sup.push_back(hs); }
+  }
+  r2.push_back(std::nan("")); sup.push_back(1.0);
+  std::vector<double> f = r2;
+  W.grad_over_r_support(f.data(), sup.data(), unsigned(f.size()));
+  for (size_t k = 0; k < f.size(); ++k) {
+    const double one = W.grad_over_r_hinv(std::sqrt(r2[k]), 2.0 / sup[k]);
+    EXPECT_EQ(std::memcmp(&f[k], &one, sizeof one), 0) << "r = " << std::sqrt(r2[k]) << ", h_i + h_j = " << sup[k];
+    if (std::isfinite(r2[k])) {
+      const double h = 0.5 * sup[k], ref = W.grad_over_r(std::sqrt(r2[k]), h);
+      EXPECT_NEAR(one, ref, 1e-13 * std::abs(W.grad_over_r(0.0, h))) << "r/h = " << std::sqrt(r2[k]) / h;
+    }
+  }
+  // A NaN distance: no pair for the cubic spline, as its branches gave (Wendland's form gives NaN,
+  // as it always did).
+  if (TypeParam::type == KernelType::CubicSpline) {
+    EXPECT_EQ(f.back(), 0.0);
   }
 }
 
