@@ -79,18 +79,18 @@ inline double resident_bytes(bool peak = false) {
 inline std::string split(const StepTimes& t) {
   const double T = t.total() > 0.0 ? t.total() : 1.0;
   return fmt::format("kick/drift {:.0f}%, prepare {:.0f}%, rates {:.0f}%, materials {:.0f}%, forces {:.0f}%, "
-                     "interactions {:.0f}%, finish+dt {:.0f}%",
+                     "FE elements {:.0f}%, interactions {:.0f}%, finish+dt {:.0f}%",
                      100 * t.kick_drift / T, 100 * t.prepare / T, 100 * t.rates / T, 100 * t.materials / T,
-                     100 * t.forces / T, 100 * t.interactions / T, 100 * t.finish / T);
+                     100 * t.forces / T, 100 * t.one_pass / T, 100 * t.interactions / T, 100 * t.finish / T);
 }
 
 /// The same split in milliseconds per step (compares thread counts stage by stage).
 inline std::string split_ms(const StepTimes& t) {
   const double s = t.steps > 0 ? 1e3 / t.steps : 0.0;
   return fmt::format("ms/step: kick/drift {:.2f}, prepare {:.2f}, rates {:.2f}, materials {:.2f}, forces {:.2f}, "
-                     "interactions {:.2f}, finish+dt {:.2f}",
-                     s * t.kick_drift, s * t.prepare, s * t.rates, s * t.materials, s * t.forces, s * t.interactions,
-                     s * t.finish);
+                     "FE elements {:.2f}, interactions {:.2f}, finish+dt {:.2f}",
+                     s * t.kick_drift, s * t.prepare, s * t.rates, s * t.materials, s * t.forces, s * t.one_pass,
+                     s * t.interactions, s * t.finish);
 }
 
 }  // namespace bastion::bench

@@ -315,9 +315,9 @@ int run_dim(const Params& root, const RunArgs& args) {
         StepTimes t;
         std::memcpy(&t, all[r].data(), sizeof t);
         listing.file_only(fmt::format("{}steps {:.2f} s: neighbours and halo {:.2f}, rates {:.2f}, materials {:.2f}, "
-                                      "forces {:.2f}, interactions {:.2f}, kicks and drift {:.2f}, step size and checks {:.2f}",
+                                      "forces {:.2f}, FE elements {:.2f}, interactions {:.2f}, kicks and drift {:.2f}, step size and checks {:.2f}",
                                       dist ? fmt::format("rank {}: ", r) : "", t.total(), t.prepare, t.rates,
-                                      t.materials, t.forces, t.interactions, t.kick_drift, t.finish));
+                                      t.materials, t.forces, t.one_pass, t.interactions, t.kick_drift, t.finish));
       }
     }
     if (dist && sim.sph) {  // each rank's share at the end (docs/validation.md, Distributed runs)

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/lanes.hpp"
 #include "fem/fe_body_detail.hpp"
+#include "fem/fe_element_stages.hpp"
 #include "fem/fe_geometry_cache.hpp"
 #include "fem/fe_kernels.hpp"
 #include "solver/bad_points.hpp"
@@ -245,15 +246,16 @@ void FeBody<D>::prepare(double time) {
 // ---- rates: volume and velocity gradient at the element centre ------------------------------
 
 template <int D>
-void FeBody<D>::rates(double dt) {
+void FeBody<D>::rates_stage(double dt, bool one_pass) {
   BadPoints bad;  // over all blocks, by global element number
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
     const size_t lo = own_begin(bi), hi = own_end(bi);  // this rank's elements (all on one rank)
-    const int* conn = b.conn.data();
     const size_t g0 = b.global_offset;
     const bool hourglass = parts[b.part].hourglass.coefficient > 0.0;
-    if (b.type == ElementType::Quad4) {
+    if (b.type != ElementType::Truss2 && one_pass) {
+      element_pass(bi, dt, bad);
+    } else if (b.type == ElementType::Quad4) {
       if constexpr (D == 2) {
         const bool axi = opt_.axisymmetric;
         b.geom.resize(fe::kQuadGeomStride * b.size());
@@ -261,40 +263,13 @@ void FeBody<D>::rates(double dt) {
 #pragma omp parallel for schedule(static)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;  // eroded: no shape check, no rates
-          double x[4], y[4], vx[4], vy[4];
-          for (int c = 0; c < 4; ++c) {
-            const int n = conn[4 * e + c];
-            x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1];
-            vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1];
+          fe::QuadGeom g;
+          double rc, q[2];
+          if (fe::detail::quad_rates(b, e, nodes, axi, hourglass, g, rc, q, g0, bad)) {
+            double* const gc = geom + fe::kQuadGeomStride * e;
+            fe::store_quad_geometry(gc, g, rc);
+            if (hourglass) { gc[14] = q[0]; gc[15] = q[1]; }
           }
-          const fe::QuadGeom g = fe::quad_geometry(x, y);
-          if (!(g.area > 0.0)) {  // vol keeps the signed area for the message and the last output
-            b.vol[e] = g.area;
-            bad.offer(g0 + e, BadPoints::below_zero(g.area), "negative or zero area (inverted element)");
-            continue;
-          }
-          // L_ij = (1/A) sum_I v_iI B_jI [FB81 Eq. 18]; axisymmetric hoop rate v_r/r at the centre.
-          const double ia = 1.0 / g.area;
-          Mat3 L;
-          for (int c = 0; c < 4; ++c) {
-            L(0, 0) += vx[c] * g.bx[c]; L(0, 1) += vx[c] * g.by[c];
-            L(1, 0) += vy[c] * g.bx[c]; L(1, 1) += vy[c] * g.by[c];
-          }
-          L(0, 0) *= ia; L(0, 1) *= ia; L(1, 0) *= ia; L(1, 1) *= ia;
-          double vol = g.area;
-          double rc = 1.0;
-          if (axi) {
-            rc = 0.25 * (x[0] + x[1] + x[2] + x[3]);
-            const double vrc = 0.25 * (vx[0] + vx[1] + vx[2] + vx[3]);
-            L(2, 2) = vrc / rc;
-            vol = rc * g.area;  // m^3 per radian
-          }
-          double* const gc = geom + fe::kQuadGeomStride * e;
-          fe::store_quad_geometry(gc, g, rc);
-          if (hourglass) fe::store_quad_hourglass_rates(gc, g, vx, vy);
-          b.L[e] = L;
-          b.vol[e] = vol;
-          b.length[e] = fe::quad_length(x, y, g.area);
         }
       }
     } else if (b.type == ElementType::Hex8) {
@@ -304,37 +279,17 @@ void FeBody<D>::rates(double dt) {
 #pragma omp parallel for schedule(static)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;
-          double x[8], y[8], z[8], v[3][8];
-          double* const vx = v[0];
-          double* const vy = v[1];
-          double* const vz = v[2];
-          for (int c = 0; c < 8; ++c) {
-            const int n = conn[8 * e + c];
-            x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1]; z[c] = nodes.x[n][2];
-            vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1]; vz[c] = nodes.v[n][2];
+          fe::HexGeom g;
+          double hv[12];
+          if (fe::detail::hex_rates(b, e, nodes, hourglass, g, hv, g0, bad)) {
+            double* const gc = geom + fe::kHexGeomStride * e;
+            fe::store_hex_geometry(gc, g);
+            if (hourglass) std::copy(hv, hv + 12, gc + 37);
           }
-          const fe::HexGeom g = fe::hex_geometry(x, y, z, false);
-          if (!(g.vol > 0.0)) {
-            b.vol[e] = g.vol;
-            bad.offer(g0 + e, BadPoints::below_zero(g.vol), "negative or zero volume (inverted element)");
-            continue;
-          }
-          const double iv = 1.0 / g.vol;
-          Mat3 L;
-          for (int j = 0; j < 3; ++j) {  // column j: sum_c v_c B_jc in lanes (x, y, z), in c order
-            Lanes<3> l = {};
-            for (int c = 0; c < 8; ++c) l += Lanes<3>{vx[c], vy[c], vz[c], 0.0} * g.b[j][c];
-            L(0, j) = l[0] * iv; L(1, j) = l[1] * iv; L(2, j) = l[2] * iv;
-          }
-          double* const gc = geom + fe::kHexGeomStride * e;
-          fe::store_hex_geometry(gc, g);
-          if (hourglass) fe::store_hex_hourglass_rates(gc, v);
-          b.L[e] = L;
-          b.vol[e] = g.vol;
-          b.length[e] = fe::hex_length(x, y, z, g.vol);
         }
       }
     } else {  // truss: axial rate in the bar's own frame, L(0,0) = (v2 - v1).n / l
+      const int* conn = b.conn.data();
 #pragma omp parallel for schedule(static)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
@@ -367,63 +322,30 @@ void FeBody<D>::rates(double dt) {
 // ---- material update: the one material-point update, one point per element -------------------
 
 template <int D>
-void FeBody<D>::update_materials(double dt, double time) {
+void FeBody<D>::materials_stage(double dt, double time, bool one_pass) {
   last_dt_ = dt;
+  eroded_in_pass_.resize(blocks.size());
   std::vector<std::pair<size_t, size_t>> eroded_now;
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
     const FePart& part = parts[b.part];
     const Material& mat = *part.material;
     const size_t ne = b.size(), lo = own_begin(bi), hi = own_end(bi);  // this rank's elements
-    std::vector<uint8_t> erode_flag(ne, 0);
+    std::vector<uint8_t>& erode_flag = eroded_in_pass_[bi];
     if (b.type == ElementType::Truss2) {
+      erode_flag.assign(ne, 0);
 #pragma omp parallel for schedule(dynamic, 64)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         update_truss(b, e, dt);
         if (b.pt.status[e] & kEroded) erode_flag[e] = 1;
       }
-    } else {
+    } else if (!one_pass) {  // one pass: element_pass has updated them and set the flags
+      erode_flag.assign(ne, 0);
 #pragma omp parallel for schedule(static)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
-        PointState st = b.pt.gather(e);
-        const double rho_new = b.mass[e] / b.vol[e];
-        const Mat3& L = b.L[e];
-        if (dt <= 0.0) {
-          st.rho = rho_new;
-          mat.evaluate_eos(st);
-          b.pt.scatter(e, st);
-          b.q[e] = 0.0;
-          continue;
-        }
-        // Energy (per unit mass) over the step, trapezoidal in the stress [LSD "Energy"]:
-        //   e1 = e0 + dt v_mid (sigma0 + sigma1)/2 : D  -  dt v_mid q tr D,
-        // v_mid the mean specific volume. The EOS sees the predictor e0 + dt v_mid sigma0 : D.
-        const Sym3 d = sym_part(L);
-        const double dkk = d.trace();
-        const double q = bulk_q(part.bulk_viscosity, rho_new, b.length[e], st.c, dkk);
-        const double vmid = 0.5 * (1.0 / st.rho + 1.0 / rho_new);
-        const double w0 = ddot(cauchy(st.s, st.p), d);
-        const double e0 = st.e;
-        st.rho = rho_new;
-        st.e = e0 + dt * vmid * (w0 - q * dkk);
-        mat.update(st, StepInput{L, dt, b.length[e]});
-        const double w1 = ddot(cauchy(st.s, st.p), d);
-        st.e = e0 + dt * vmid * (0.5 * (w0 + w1) - q * dkk);
-        b.q[e] = q;
-        // Part erosion criteria on top of the material's own.
-        if (part.erode_plastic_strain > 0.0 && st.eps_p >= part.erode_plastic_strain) st.status |= kEroded;
-        if (part.erode_volumetric_strain > 0.0 &&
-            std::abs(std::log(b.vol[e] / b.vol0[e])) >= part.erode_volumetric_strain)
-          st.status |= kEroded;
-        if (st.status & kEroded) {
-          st.s = Sym3{};
-          st.p = 0.0;
-          b.q[e] = 0.0;
-          erode_flag[e] = 1;
-        }
-        b.pt.scatter(e, st);
+        if (fe::detail::update_point(b, part, mat, e, dt).status & kEroded) erode_flag[e] = 1;
       }
     }
     for (size_t e = lo; e < hi; ++e)

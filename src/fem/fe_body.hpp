@@ -13,7 +13,9 @@
 //                    forces into nodes.f (boundaries, ties, contact)
 //   finish_forces    nodes.a = nodes.f / nodes.m (then interactions' constrain() may edit a, v)
 // internal_forces() uses the L and the element geometry of the last rates() call (the same x
-// and v). Formulas with their references are in fe_body.cpp and fe_kernels.hpp.
+// and v). The time loop calls advance_points instead: the same three stages with the quads and
+// hexes taken one element at a time through all three (fem/fe_element_stages.hpp says why).
+// Formulas with their references are in fe_element_stages.hpp, fe_body.cpp and fe_kernels.hpp.
 //
 // Energy: e advances by the trapezoidal stress power (sigma_n + sigma_n+1)/2 : D dt / rho plus
 // the bulk-viscosity work; the hourglass forces' work accumulates per block (EnergyReport::
@@ -95,8 +97,9 @@ struct FeBlock {
   std::vector<double> hg;        // stiffness hourglass: stored generalised forces, hg_stride per element
   std::vector<double> axial;     // truss: axial force, N (output)
   // Scratch, not state: each element's geometry (and hourglass mode rates) from the last
-  // rates(), which internal_forces() reuses at the same x and v instead of recomputing it
-  // (fe_geometry_cache.hpp has the layout).
+  // staged rates(), which internal_forces() reuses at the same x and v instead of recomputing
+  // it (fe_geometry_cache.hpp has the layout). Empty in runs: advance_points keeps each
+  // element's geometry local.
   std::vector<double> geom;
   size_t global_offset = 0;      // first global element index of this block
   size_t slot_offset = 0;        // first element-corner force slot of this block (FeBody scratch)
@@ -120,9 +123,14 @@ class FeBody final : public Body<D> {
   void kick(double dt) override;
   void drift(double dt) override;
   void prepare(double time) override;
-  void rates(double dt) override;
-  void update_materials(double dt, double time) override;
-  void internal_forces(double time) override;
+  void rates(double dt) override { rates_stage(dt, false); }
+  void update_materials(double dt, double time) override { materials_stage(dt, time, false); }
+  void internal_forces(double) override { forces_stage(false); }
+  /// The three stages with the quads and hexes in one pass, element by element (rates, material
+  /// update, corner forces: fe_element_pass.cpp); the same results to the bit.
+  bool advance_points(double dt, double time) override;
+  /// Off: advance_points declines, so the time loop calls the three stages (tests compare the two).
+  void set_one_pass(bool on) { one_pass_ = on; }
   void finish_forces(double dt) override;
   void stable_dt(StepLimit& limit) const override;
   void part_steps(const StepLimit& own, std::vector<PartStep>& out) const override;
@@ -221,6 +229,16 @@ class FeBody final : public Body<D> {
   void agree_on_bad(const BadPoints& bad, const std::function<void()>& raise) const;
   /// Sums over the elements: exact, so the same bits for any split (local in an AllElements view).
   bool sums_local() const { return !distributed() || all_view_; }
+  // The stages (fe_body.cpp, fe_forces.cpp). one_pass: the quads and hexes go through
+  // element_pass in rates_stage, and the later stages do only the trusses and what follows the
+  // element loops (erosion bookkeeping, checks, the node gather).
+  void rates_stage(double dt, bool one_pass);
+  void materials_stage(double dt, double time, bool one_pass);
+  void forces_stage(bool one_pass);
+  /// Block bi's live quads or hexes, one at a time: rates, material update, corner forces; bad
+  /// shapes go to `bad` (their update and forces skipped: the step stops), erosions to
+  /// eroded_in_pass_[bi].
+  void element_pass(size_t bi, double dt, BadPoints& bad);
   void update_truss(FeBlock& b, size_t e, double dt);
   void erode_bookkeeping(const std::vector<std::pair<size_t, size_t>>& newly_eroded);
   [[noreturn]] void bad_element(size_t block, size_t e, double time, const std::string& what) const;
@@ -244,6 +262,8 @@ class FeBody final : public Body<D> {
   std::vector<double> hg_energy_;                   // per block, accumulated (per-radian units)
   mutable std::vector<double> part_dt_;  // s, each part's smallest step in the last stable_dt
   double last_dt_ = 0.0;
+  std::vector<std::vector<uint8_t>> eroded_in_pass_;  // per block: 1 = eroded in this step's update
+  bool one_pass_ = true;
   double time_ = 0.0;
   const Comm* comm_ = nullptr;
   std::vector<std::pair<size_t, size_t>> own_;  // per block: this rank's [begin, end)

@@ -1,8 +1,9 @@
 #pragma once
-// The element geometry that rates() computes and internal_forces() reuses (FeBlock::geom): the
-// nodes do not move between the two stages, so the forces need not gather the coordinates
-// again nor redo the geometry (the hex's was a quarter of a 3D FE step). The values are the
-// same doubles the forces used to recompute, so results are unchanged to the bit.
+// The element geometry that the staged rates() computes and internal_forces() reuses
+// (FeBlock::geom): the nodes do not move between the two stages, so the forces need not gather
+// the coordinates again nor redo the geometry. advance_points (a run's steps) keeps each
+// element's own QuadGeom / HexGeom instead; the force kernels read either through the views
+// at the end.
 //
 // Layout per element (doubles), quad: [0] area A, [1..4] B_x, [5..8] B_y, [9..12] gamma,
 // [13] r_c (1 planar), [14..15] hourglass mode rates sum_I v_iI gamma_I (x, y).
@@ -27,12 +28,12 @@ inline void store_quad_geometry(double* gc, const QuadGeom& g, double rc) {
   gc[13] = rc;
 }
 
-/// The quad's hourglass mode rates qx, qy (the sums the forces stage used to form itself).
-inline void store_quad_hourglass_rates(double* gc, const QuadGeom& g, const double vx[4], const double vy[4]) {
+/// The quad's hourglass mode rates q = sum_I v_iI gamma_I (x, y).
+inline void quad_hourglass_rates(const QuadGeom& g, const double vx[4], const double vy[4], double q[2]) {
   double qx = 0.0, qy = 0.0;
   for (int c = 0; c < 4; ++c) { qx += vx[c] * g.gamma[c]; qy += vy[c] * g.gamma[c]; }
-  gc[14] = qx;
-  gc[15] = qy;
+  q[0] = qx;
+  q[1] = qy;
 }
 
 inline void store_hex_geometry(double* gc, const HexGeom& g) {
@@ -43,16 +44,36 @@ inline void store_hex_geometry(double* gc, const HexGeom& g) {
     for (int j = 0; j < 3; ++j) gc[25 + 3 * m + j] = g.ahg[m][j];
 }
 
-/// sum_I v_iI Gamma_aI per direction i and mode a (v: [3][8] node velocities).
-inline void store_hex_hourglass_rates(double* gc, const double v[3][8]) {
+/// hv[4 i + a] = sum_I v_iI Gamma_aI per direction i and mode a (v: [3][8] node velocities).
+inline void hex_hourglass_rates(const double v[3][8], double hv[12]) {
   for (int m = 0; m < 4; ++m) {
     const auto& G = kHexHg[m];
     for (int i = 0; i < 3; ++i) {
       double h = 0.0;
       for (int c = 0; c < 8; ++c) h += G[c] * v[i][c];
-      gc[37 + 4 * i + m] = h;
+      hv[4 * i + m] = h;
     }
   }
 }
+
+/// What the corner forces read of the rates' geometry, as pointers into either the staged layout
+/// above or an element's own QuadGeom / HexGeom (advance_points: no copy).
+struct QuadForceGeom {
+  double area, rc;
+  const double *bx, *by, *gamma;
+  const double* q;  // hourglass mode rates (x, y)
+};
+struct HexForceGeom {
+  double vol;
+  const double* b;    // B_jI at b[8 j + I]
+  const double* ahg;  // a_(4+m), j at ahg[3 m + j]
+  const double* hv;   // sum_I v_iI Gamma_aI at hv[4 i + a]
+};
+inline QuadForceGeom quad_force_geom(const double* gc) { return {gc[0], gc[13], gc + 1, gc + 5, gc + 9, gc + 14}; }
+inline QuadForceGeom quad_force_geom(const QuadGeom& g, double rc, const double q[2]) {
+  return {g.area, rc, g.bx, g.by, g.gamma, q};
+}
+inline HexForceGeom hex_force_geom(const double* gc) { return {gc[0], gc + 1, gc + 25, gc + 37}; }
+inline HexForceGeom hex_force_geom(const HexGeom& g, const double hv[12]) { return {g.vol, &g.b[0][0], &g.ahg[0][0], hv}; }
 
 }  // namespace bastion::fe

@@ -65,8 +65,9 @@ struct QuadGeom {
   double gamma[4];
 };
 
-inline QuadGeom quad_geometry(const double x[4], const double y[4]) {
-  QuadGeom g;
+/// Into the caller's g: a returned copy is read back in wide loads from narrow stores (a
+/// store-forwarding stall, a fifth of a 2D FE step).
+inline void quad_geometry_into(QuadGeom& g, const double x[4], const double y[4]) {
   const double a1x = 0.25 * (-x[0] + x[1] + x[2] - x[3]), a1y = 0.25 * (-y[0] + y[1] + y[2] - y[3]);
   const double a2x = 0.25 * (-x[0] - x[1] + x[2] + x[3]), a2y = 0.25 * (-y[0] - y[1] + y[2] + y[3]);
   const double a3x = 0.25 * (x[0] - x[1] + x[2] - x[3]), a3y = 0.25 * (y[0] - y[1] + y[2] - y[3]);
@@ -78,18 +79,21 @@ inline QuadGeom quad_geometry(const double x[4], const double y[4]) {
   // gamma_I = Gamma_I - (4 a3 . B_I) / A
   const double s = g.area != 0.0 ? 4.0 / g.area : 0.0;
   for (int I = 0; I < 4; ++I) g.gamma[I] = kQuadHg[I] - s * (a3x * g.bx[I] + a3y * g.by[I]);
+}
+
+inline QuadGeom quad_geometry(const double x[4], const double y[4]) {
+  QuadGeom g;
+  quad_geometry_into(g, x, y);
   return g;
 }
 
 /// LS-DYNA characteristic length of a 2D solid: area / longest diagonal (m).
 inline double quad_length(const double x[4], const double y[4], double area) {
+  // sqrt of the larger squared diagonal, not hypot: hypot (a library call that guards against
+  // overflow no element coordinate comes near) was 7 % of a 2D FE step. The two differ by at
+  // most an ulp.
   const double ax = x[2] - x[0], ay = y[2] - y[0], bx = x[3] - x[1], by = y[3] - y[1];
-  // One hypot (a slow call: 7 % of a 2D FE step with two) where the squares already tell the
-  // longer diagonal; both where they are too close to tell, so the length keeps its bits.
-  const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-  if (a2 > b2 * (1.0 + 1e-12)) return area / std::hypot(ax, ay);
-  if (b2 > a2 * (1.0 + 1e-12)) return area / std::hypot(bx, by);
-  return area / std::max(std::hypot(ax, ay), std::hypot(bx, by));
+  return area / std::sqrt(std::max(ax * ax + ay * ay, bx * bx + by * by));
 }
 
 /// One-point hex geometry: volume V (m^3), B_I = dV/dx_I (m^2), 4 hourglass shape vectors.
@@ -126,13 +130,13 @@ inline double dot_xyz(const Lanes<3>& a, const Lanes<3>& b) {
 }
 }  // namespace detail
 
-/// x, y, z: node coordinates in VTK order. With hourglass = false only vol and b are set.
-inline HexGeom hex_geometry(const double x[8], const double y[8], const double z[8], bool hourglass = true) {
+/// x, y, z: node coordinates in VTK order, into g (the caller's: a 552-byte return copy was 6 %
+/// of a 3D FE step, as quad_geometry_into). With hourglass = false only vol, b and ahg are set.
+inline void hex_geometry_into(HexGeom& g, const double x[8], const double y[8], const double z[8], bool hourglass) {
   // In lanes (core/lanes.hpp: x, y, z and an unused fourth lane), each lane doing its
   // component's operations in the order of the component-wise form (detail::V3), so the bits
   // are those of that form.
   using L = Lanes<3>;
-  HexGeom g;
   // a_k = (1/8) sum_I phi_k(I) x_I for k = 1..6 (a0 and a7 are not needed for V and B; a7 for gamma).
   L a[8] = {};
   for (int I = 0; I < 8; ++I) {
@@ -179,6 +183,11 @@ inline HexGeom hex_geometry(const double x[8], const double y[8], const double z
         g.gamma[m][I] = kHexHg[m][I] - s * (ak[0] * g.b[0][I] + ak[1] * g.b[1][I] + ak[2] * g.b[2][I]);
     }
   }
+}
+
+inline HexGeom hex_geometry(const double x[8], const double y[8], const double z[8], bool hourglass = true) {
+  HexGeom g;
+  hex_geometry_into(g, x, y, z, hourglass);
   return g;
 }
 
@@ -190,13 +199,16 @@ inline constexpr std::array<std::array<int, 4>, 6> kHexFaces{{
 /// LS-DYNA characteristic length of a solid: volume / largest face area (m). A face's area is
 /// |d1 x d2| / 2 with its diagonals d1, d2 (exact for planar faces).
 inline double hex_length(const double x[8], const double y[8], const double z[8], double vol) {
-  double amax = 0.0;
+  // The largest |c|^2 and one square root: sqrt is correctly rounded, so monotone, and the
+  // halving is exact, so the largest 0.5 sqrt(|c|^2) to the bit (NaNs skipped as before).
+  double c2max = 0.0;
   for (const auto& f : kHexFaces) {
     const detail::V3 d1{x[f[2]] - x[f[0]], y[f[2]] - y[f[0]], z[f[2]] - z[f[0]]};
     const detail::V3 d2{x[f[3]] - x[f[1]], y[f[3]] - y[f[1]], z[f[3]] - z[f[1]]};
     const detail::V3 c = detail::cross(d1, d2);
-    amax = std::max(amax, 0.5 * std::sqrt(detail::dot(c, c)));
+    c2max = std::max(c2max, detail::dot(c, c));
   }
+  const double amax = 0.5 * std::sqrt(c2max);
   return amax > 0.0 ? vol / amax : 0.0;
 }
 

@@ -62,6 +62,10 @@ class Body {
   virtual void update_materials(double dt, double time) {}
   /// Zero and accumulate internal forces (accelerations).
   virtual void internal_forces(double time) = 0;
+  /// rates, update_materials and internal_forces at once, for a body that does better in one
+  /// pass over its points than in three (FeBody: element by element, in cache); the same
+  /// results. False, doing nothing, for a body that works in the three stages (the default).
+  virtual bool advance_points(double /*dt*/, double /*time*/) { return false; }
   /// Convert accumulated forces to accelerations when the body stores forces; integrate rates.
   virtual void finish_forces(double dt) {}
   virtual void stable_dt(StepLimit& limit) const = 0;

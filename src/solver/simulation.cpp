@@ -39,6 +39,7 @@ void Simulation<D>::initialize_unguarded() {
   if (sph) sph->initialize(time);
   for (auto& b : other_bodies) {
     b->prepare(time);
+    if (b->advance_points(0.0, time)) continue;
     b->rates(0.0);
     b->update_materials(0.0, time);
     b->internal_forces(time);
@@ -85,11 +86,15 @@ void Simulation<D>::step_unguarded() {
   for (auto* b : all) b->prepare(time);
   for (auto& i : interactions) i->prepare(*this, time);
   lap(&StepTimes::prepare);
-  for (auto* b : all) b->rates(dt);
+  std::vector<Body<D>*> staged;  // the bodies that work in three stages (SPH, rigid)
+  for (auto* b : all)
+    if (!b->advance_points(dt, time)) staged.push_back(b);
+  lap(&StepTimes::one_pass);
+  for (auto* b : staged) b->rates(dt);
   lap(&StepTimes::rates);
-  for (auto* b : all) b->update_materials(dt, time);
+  for (auto* b : staged) b->update_materials(dt, time);
   lap(&StepTimes::materials);
-  for (auto* b : all) b->internal_forces(time);
+  for (auto* b : staged) b->internal_forces(time);
   lap(&StepTimes::forces);
   for (auto& i : interactions) i->forces(*this, time);
   lap(&StepTimes::interactions);

@@ -56,10 +56,11 @@ struct StepTimes {
   double rates = 0.0;         // velocity gradients, density
   double materials = 0.0;     // material update (EOS, strength, failure)
   double forces = 0.0;        // bodies' internal forces
+  double one_pass = 0.0;      // rates, materials and forces of bodies that do them in one pass (FE)
   double interactions = 0.0;  // interaction forces and constraints (contact, ties, boundaries)
   double finish = 0.0;        // finish_forces, end_step and the next stable dt
   long steps = 0;
-  double total() const { return kick_drift + prepare + rates + materials + forces + interactions + finish; }
+  double total() const { return kick_drift + prepare + rates + materials + forces + one_pass + interactions + finish; }
 };
 
 template <int D>

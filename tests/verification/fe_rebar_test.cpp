@@ -235,6 +235,7 @@ value = 0.5
   const double Ac = 0.5 * (2.2 * 2.2 - 2.0 * 2.0);  // m2 per radian
   const double share = N * 2.0 / (N * 2.0 + Fc), share_th = Es * As * 2.0 / (Es * As * 2.0 + Ec * Ac);
   // Internal forces on the end face (the velocity boundary holds them): -(bars + concrete).
+  model.fe->rates(0.0);  // the staged forces reuse a staged rates()' geometry (the run's steps keep none)
   model.fe->internal_forces(0.0);
   double f_end = 0.0;
   for (size_t i = 0; i < fe.nodes.size(); ++i)

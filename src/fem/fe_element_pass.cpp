@@ -1,0 +1,82 @@
+// FeBody::advance_points: the step's three element stages with each quad or hex taken through
+// all three at once (fem/fe_element_stages.hpp: the kernels, and why).
+#include "fem/fe_body.hpp"
+#include "fem/fe_element_stages.hpp"
+
+namespace bastion {
+
+using fe::detail::ForceOptions;
+
+template <int D>
+bool FeBody<D>::advance_points(double dt, double time) {
+  if (!one_pass_) return false;
+  time_ = time;
+  last_dt_ = dt;  // the stiffness hourglass's step, before materials_stage sets it again
+  rates_stage(dt, true);
+  materials_stage(dt, time, true);
+  forces_stage(true);
+  return true;
+}
+
+template <int D>
+void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
+  FeBlock& b = blocks[bi];
+  const FePart& part = parts[b.part];
+  const Material& mat = *part.material;
+  const size_t lo = own_begin(bi), hi = own_end(bi), g0 = b.global_offset;
+  const bool hourglass = part.hourglass.coefficient > 0.0;
+  const ForceOptions fo{opt_.axisymmetric, part.hourglass.type == HourglassOptions::Type::Stiffness,
+                        part.hourglass.coefficient, dt};
+  Vec<D>* fs = slot_force_.data() + b.slot_offset;
+  double* hgp = hg_power_[bi].data();
+  eroded_in_pass_.resize(blocks.size());
+  std::vector<uint8_t>& eroded = eroded_in_pass_[bi];
+  eroded.assign(b.size(), 0);
+  std::vector<double>().swap(b.geom);  // no staged geometry (freed): each element's is local below
+  if (b.type == ElementType::Quad4) {
+    if constexpr (D == 2) {
+#pragma omp parallel for schedule(static)
+      for (size_t e = lo; e < hi; ++e) {
+        Vec<D>* f = fs + 4 * e;
+        if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 4, hgp[e]); continue; }
+        fe::QuadGeom g;
+        double rc, q[2];
+        if (!fe::detail::quad_rates(b, e, nodes, fo.axisymmetric, hourglass, g, rc, q, g0, bad)) continue;
+        const PointState st = fe::detail::update_point(b, part, mat, e, dt);
+        if (st.status & kEroded) {
+          eroded[e] = 1;
+          fe::detail::no_forces(f, 4, hgp[e]);
+          continue;
+        }
+        fe::detail::quad_forces(b, e, fe::quad_force_geom(g, rc, q), fe::detail::force_state(st, b.q[e]), fo, f, hgp[e]);
+      }
+    }
+  } else if (b.type == ElementType::Hex8) {
+    if constexpr (D == 3) {
+#pragma omp parallel for schedule(static)
+      for (size_t e = lo; e < hi; ++e) {
+        Vec<D>* f = fs + 8 * e;
+        if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 8, hgp[e]); continue; }
+        fe::HexGeom g;
+        double hv[12];
+        if (!fe::detail::hex_rates(b, e, nodes, hourglass, g, hv, g0, bad)) continue;
+        const PointState st = fe::detail::update_point(b, part, mat, e, dt);
+        if (st.status & kEroded) {
+          eroded[e] = 1;
+          fe::detail::no_forces(f, 8, hgp[e]);
+          continue;
+        }
+        fe::detail::hex_forces(b, e, fe::hex_force_geom(g, hv), fe::detail::force_state(st, b.q[e]), fo, f, hgp[e]);
+      }
+    }
+  }
+}
+
+template bool FeBody<1>::advance_points(double, double);
+template bool FeBody<2>::advance_points(double, double);
+template bool FeBody<3>::advance_points(double, double);
+template void FeBody<1>::element_pass(size_t, double, BadPoints&);
+template void FeBody<2>::element_pass(size_t, double, BadPoints&);
+template void FeBody<3>::element_pass(size_t, double, BadPoints&);
+
+}  // namespace bastion

@@ -1,0 +1,277 @@
+#pragma once
+// One continuum element (4-node quad, 8-node hex) through each stage of a step: its rates
+// (geometry and velocity gradient), its material-point update, its corner forces. FeBody calls
+// them in two ways with the same results to the bit (each element's arithmetic is the same):
+//   - staged (rates(), update_materials(), internal_forces() over all elements in turn), the
+//     geometry kept per element in FeBlock::geom between the rates and the forces;
+//   - in one pass, element by element (FeBody::advance_points, fe_element_pass.cpp), the
+//     geometry in a local array: an element's nodes, geometry and state are used while in cache
+//     instead of being streamed through memory three times (a 3D block of 1e5 hexes moved about
+//     1.6 kB per element per step, 1 kB of it the geometry and L written and read back).
+// Not a public API; formulas with their references are here, beside the code.
+#include <cmath>
+#include <cstddef>
+
+#include "core/lanes.hpp"
+#include "fem/fe_body.hpp"
+#include "fem/fe_body_detail.hpp"
+#include "fem/fe_geometry_cache.hpp"
+#include "fem/fe_kernels.hpp"
+#include "solver/bad_points.hpp"
+
+namespace bastion::fe::detail {
+
+/// Quad rates of element e: its geometry g, r_c (1 planar) and hourglass mode rates q (with
+/// `hourglass`), and L, vol and length into the block. False for a non-positive area, which is
+/// offered to `bad` (global number g0 + e).
+inline bool quad_rates(FeBlock& b, size_t e, const FeNodes<2>& nodes, bool axi, bool hourglass, QuadGeom& g,
+                       double& rc, double q[2], size_t g0, BadPoints& bad) {
+  const int* conn = b.conn.data() + 4 * e;
+  double x[4], y[4], vx[4], vy[4];
+  for (int c = 0; c < 4; ++c) {
+    const int n = conn[c];
+    x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1];
+    vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1];
+  }
+  quad_geometry_into(g, x, y);
+  if (!(g.area > 0.0)) {  // vol keeps the signed area for the message and the last output
+    b.vol[e] = g.area;
+    bad.offer(g0 + e, BadPoints::below_zero(g.area), "negative or zero area (inverted element)");
+    return false;
+  }
+  // L_ij = (1/A) sum_I v_iI B_jI [FB81 Eq. 18]; axisymmetric hoop rate v_r/r at the centre.
+  const double ia = 1.0 / g.area;
+  Mat3 L;
+  for (int c = 0; c < 4; ++c) {
+    L(0, 0) += vx[c] * g.bx[c]; L(0, 1) += vx[c] * g.by[c];
+    L(1, 0) += vy[c] * g.bx[c]; L(1, 1) += vy[c] * g.by[c];
+  }
+  L(0, 0) *= ia; L(0, 1) *= ia; L(1, 0) *= ia; L(1, 1) *= ia;
+  double vol = g.area;
+  rc = 1.0;
+  if (axi) {
+    rc = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+    const double vrc = 0.25 * (vx[0] + vx[1] + vx[2] + vx[3]);
+    L(2, 2) = vrc / rc;
+    vol = rc * g.area;  // m^3 per radian
+  }
+  if (hourglass) quad_hourglass_rates(g, vx, vy, q);
+  b.L[e] = L;
+  b.vol[e] = vol;
+  b.length[e] = quad_length(x, y, g.area);
+  return true;
+}
+
+/// Hex rates: as quad_rates, the volume instead of the area; hv the hourglass base-vector
+/// rates sum_I v_iI Gamma_aI at hv[4 i + a].
+inline bool hex_rates(FeBlock& b, size_t e, const FeNodes<3>& nodes, bool hourglass, HexGeom& g, double hv[12],
+                      size_t g0, BadPoints& bad) {
+  const int* conn = b.conn.data() + 8 * e;
+  double x[8], y[8], z[8], v[3][8];
+  double* const vx = v[0];
+  double* const vy = v[1];
+  double* const vz = v[2];
+  for (int c = 0; c < 8; ++c) {
+    const int n = conn[c];
+    x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1]; z[c] = nodes.x[n][2];
+    vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1]; vz[c] = nodes.v[n][2];
+  }
+  hex_geometry_into(g, x, y, z, false);
+  if (!(g.vol > 0.0)) {
+    b.vol[e] = g.vol;
+    bad.offer(g0 + e, BadPoints::below_zero(g.vol), "negative or zero volume (inverted element)");
+    return false;
+  }
+  const double iv = 1.0 / g.vol;
+  Mat3 L;
+  for (int j = 0; j < 3; ++j) {  // column j: sum_c v_c B_jc in lanes (x, y, z), in c order
+    Lanes<3> l = {};
+    for (int c = 0; c < 8; ++c) l += Lanes<3>{vx[c], vy[c], vz[c], 0.0} * g.b[j][c];
+    L(0, j) = l[0] * iv; L(1, j) = l[1] * iv; L(2, j) = l[2] * iv;
+  }
+  if (hourglass) hex_hourglass_rates(v, hv);
+  b.L[e] = L;
+  b.vol[e] = g.vol;
+  b.length[e] = hex_length(x, y, z, g.vol);
+  return true;
+}
+
+/// The one material-point update of continuum element e (not eroded, rates done) over dt;
+/// dt <= 0 (the start) evaluates the EOS only. Returns the point's new state (what b.pt now
+/// holds for e: returned, not copied into a caller's struct, whose wide loads of the narrow
+/// stores stalled the pass); kEroded set in it: the element erodes in this update (its stress
+/// and bulk viscosity are then zero).
+inline PointState update_point(FeBlock& b, const FePart& part, const Material& mat, size_t e, double dt) {
+  PointState st = b.pt.gather(e);
+  const double rho_new = b.mass[e] / b.vol[e];
+  const Mat3& L = b.L[e];
+  if (dt <= 0.0) {
+    st.rho = rho_new;
+    mat.evaluate_eos(st);
+    b.pt.scatter(e, st);
+    b.q[e] = 0.0;
+    return st;
+  }
+  // Energy (per unit mass) over the step, trapezoidal in the stress [LSD "Energy"]:
+  //   e1 = e0 + dt v_mid (sigma0 + sigma1)/2 : D  -  dt v_mid q tr D,
+  // v_mid the mean specific volume. The EOS sees the predictor e0 + dt v_mid sigma0 : D.
+  const Sym3 d = sym_part(L);
+  const double dkk = d.trace();
+  const double q = bulk_q(part.bulk_viscosity, rho_new, b.length[e], st.c, dkk);
+  const double vmid = 0.5 * (1.0 / st.rho + 1.0 / rho_new);
+  const double w0 = ddot(cauchy(st.s, st.p), d);
+  const double e0 = st.e;
+  st.rho = rho_new;
+  st.e = e0 + dt * vmid * (w0 - q * dkk);
+  mat.update(st, StepInput{L, dt, b.length[e]});
+  const double w1 = ddot(cauchy(st.s, st.p), d);
+  st.e = e0 + dt * vmid * (0.5 * (w0 + w1) - q * dkk);
+  b.q[e] = q;
+  // Part erosion criteria on top of the material's own.
+  if (part.erode_plastic_strain > 0.0 && st.eps_p >= part.erode_plastic_strain) st.status |= kEroded;
+  if (part.erode_volumetric_strain > 0.0 && std::abs(std::log(b.vol[e] / b.vol0[e])) >= part.erode_volumetric_strain)
+    st.status |= kEroded;
+  if (st.status & kEroded) {
+    st.s = Sym3{};
+    st.p = 0.0;
+    b.q[e] = 0.0;
+  }
+  b.pt.scatter(e, st);
+  return st;
+}
+
+/// What the corner forces read of the point: the Cauchy stress with the bulk viscosity, Pa, the
+/// density and the sound speed (from the arrays, or from the update just made: the pass reads
+/// the local copy, not the arrays it has just written).
+struct ForceState {
+  Sym3 sigma;
+  double rho, c;
+};
+inline ForceState force_state(const FeBlock& b, size_t e) {
+  return {cauchy(b.pt.s[e], b.pt.p[e] + b.q[e]), b.pt.rho[e], b.pt.c[e]};
+}
+inline ForceState force_state(const PointState& st, double q) { return {cauchy(st.s, st.p + q), st.rho, st.c}; }
+
+/// What the corner forces of a block need besides the element: its hourglass control and dt.
+struct ForceOptions {
+  bool axisymmetric = false;
+  bool stiffness = false;  // stiffness hourglass (else viscous)
+  double Qh = 0.0;         // hourglass coefficient, 0 = off
+  double dt = 0.0;         // s, the step just taken (stiffness hourglass)
+};
+
+/// An eroded element: no corner forces, no hourglass power.
+template <int D>
+inline void no_forces(Vec<D>* f, int corners, double& hg_power) {
+  for (int c = 0; c < corners; ++c) f[c] = Vec<D>{};
+  hg_power = 0.0;
+}
+
+/// Quad corner forces f[0..3] from the stress and the hourglass control; gm: quad_rates'
+/// geometry, ps: the point's stress. hg_power: the hourglass forces' power, W (per metre or per radian).
+inline void quad_forces(FeBlock& b, size_t e, const QuadForceGeom& gm, const ForceState& ps, const ForceOptions& o,
+                        Vec<2>* f, double& hg_power) {
+  const double area = gm.area, rc = gm.rc;
+  const double* const bx = gm.bx;
+  const double* const by = gm.by;
+  const double* const gamma = gm.gamma;
+  const Sym3& sg = ps.sigma;
+  // f_iI = -V sigma_ij B_jI / A [FB81 Eq. 19]; planar V = A (r_c = 1); axisymmetric V = r_c A
+  // per radian plus the hoop term -A sigma_tt / 4 on f_r (d/dv_rI of the power r_c A sigma_tt v_rc / r_c).
+  const double sxx = sg[0], syy = sg[1], sxy = sg[Sym3::XY], stt = sg[2];
+  for (int c = 0; c < 4; ++c) {
+    f[c][0] = -rc * (sxx * bx[c] + sxy * by[c]);
+    f[c][1] = -rc * (sxy * bx[c] + syy * by[c]);
+    if (o.axisymmetric) f[c][0] -= 0.25 * area * stt;
+  }
+  // Hourglass [FB81 Eq. 42-45]: qdot_i = sum_I v_iI gamma_I, f_iI -= Q_i gamma_I with
+  // viscous Q_i = Qh rho c sqrt(A) qdot_i (the 2D analogue of LS-DYNA's
+  // Qh rho c V^(2/3)/4 at the same fraction of critical damping) or stiffness
+  // Q_i += k qdot_i dt with k = Qh (rho c^2) / 2 (hourglass frequency^2 = 8 Qh c^2 / A);
+  // both per radian (times r_c) axisymmetric.
+  if (!(o.Qh > 0.0)) {
+    hg_power = 0.0;
+    return;
+  }
+  const double qx = gm.q[0], qy = gm.q[1];  // sum_I v_iI gamma_I
+  const double rho = ps.rho, cs = ps.c;
+  double Fx, Fy, P;
+  if (!o.stiffness) {
+    const double ah = o.Qh * rho * cs * std::sqrt(area) * rc;
+    Fx = ah * qx; Fy = ah * qy;
+    P = Fx * qx + Fy * qy;
+  } else {
+    const double k = 0.5 * o.Qh * rho * cs * cs * rc;
+    double* h = b.hg.data() + 2 * e;
+    const double hx0 = h[0], hy0 = h[1];
+    h[0] += k * qx * o.dt; h[1] += k * qy * o.dt;
+    Fx = h[0]; Fy = h[1];
+    P = 0.5 * ((hx0 + h[0]) * qx + (hy0 + h[1]) * qy);
+  }
+  for (int c = 0; c < 4; ++c) { f[c][0] -= Fx * gamma[c]; f[c][1] -= Fy * gamma[c]; }
+  hg_power = P;
+}
+
+/// Hex corner forces f[0..7], as quad_forces; gm: hex_rates' geometry.
+inline void hex_forces(FeBlock& b, size_t e, const HexForceGeom& gm, const ForceState& ps, const ForceOptions& o,
+                       Vec<3>* f, double& hg_power) {
+  const double vol = gm.vol;
+  const double* const gb = gm.b;      // B_jI at gb[8 j + I]
+  const double* const ahg = gm.ahg;   // a_(4+m), j at ahg[3 m + j]
+  const Sym3& sg = ps.sigma;
+  double s[3][3] = {{sg[0], sg[Sym3::XY], sg[Sym3::ZX]},
+                    {sg[Sym3::XY], sg[1], sg[Sym3::YZ]},
+                    {sg[Sym3::ZX], sg[Sym3::YZ], sg[2]}};
+  double F[3][4] = {};
+  if (o.Qh > 0.0) {
+    // Hourglass [FB81 Eq. 42-45] without forming gamma: with gamma_a = Gamma_a -
+    // (8/V) (a_a . B) and sum_I v_iI B_jI = V L_ij (L from the rates, same x and v),
+    //   qdot_ia = sum_I v_iI gamma_aI = sum_I v_iI Gamma_aI - 8 sum_j L_ij a_aj,
+    //   -sum_a F_ia gamma_aI = -sum_a F_ia Gamma_aI + (8/V) sum_j M_ij B_jI,
+    //   M_ij = sum_a F_ia a_aj,
+    // so the hourglass forces are a correction -(8/V) M to the stress plus +-F_ia terms.
+    // Viscous: F = Qh rho c V^(2/3) / 4 qdot (LS-DYNA IHQ=1 scaling); stiffness:
+    // F += k qdot dt, k = Qh (rho c^2) V^(1/3) / 8 (hourglass frequency^2 = 8 Qh c^2 / V^(2/3)).
+    const Mat3& L = b.L[e];
+    const double* const hv = gm.hv;  // sum_I v_iI Gamma_aI at hv[4 i + a]
+    double qd[3][4];
+    for (int m = 0; m < 4; ++m) {
+      const double* const am = ahg + 3 * m;
+      for (int i = 0; i < 3; ++i)
+        qd[i][m] = hv[4 * i + m] - 8.0 * (L(i, 0) * am[0] + L(i, 1) * am[1] + L(i, 2) * am[2]);
+    }
+    const double rho = ps.rho, cs = ps.c;
+    const double l = std::cbrt(vol);
+    double P = 0.0;
+    if (!o.stiffness) {
+      const double ah = 0.25 * o.Qh * rho * cs * l * l;
+      for (int i = 0; i < 3; ++i)
+        for (int m = 0; m < 4; ++m) { F[i][m] = ah * qd[i][m]; P += F[i][m] * qd[i][m]; }
+    } else {
+      const double k = 0.125 * o.Qh * rho * cs * cs * l;
+      double* h = b.hg.data() + 12 * e;
+      for (int i = 0; i < 3; ++i)
+        for (int m = 0; m < 4; ++m) {
+          const double h0 = h[4 * i + m];
+          h[4 * i + m] += k * qd[i][m] * o.dt;
+          F[i][m] = h[4 * i + m];
+          P += 0.5 * (h0 + h[4 * i + m]) * qd[i][m];
+        }
+    }
+    const double w = 8.0 / vol;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        s[i][j] -= w * (F[i][0] * ahg[j] + F[i][1] * ahg[3 + j] + F[i][2] * ahg[6 + j] + F[i][3] * ahg[9 + j]);
+    hg_power = P;
+  } else {
+    hg_power = 0.0;
+  }
+  // f_iI = -sigma_ij B_jI [FB81 Eq. 19] (sigma here with the hourglass correction), then the
+  // Gamma part of the hourglass forces.
+  for (int c = 0; c < 8; ++c)
+    for (int i = 0; i < 3; ++i)
+      f[c][i] = -(s[i][0] * gb[c] + s[i][1] * gb[8 + c] + s[i][2] * gb[16 + c]) -
+                (F[i][0] * kHexHg[0][c] + F[i][1] * kHexHg[1][c] + F[i][2] * kHexHg[2][c] + F[i][3] * kHexHg[3][c]);
+}
+
+}  // namespace bastion::fe::detail
