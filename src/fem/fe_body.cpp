@@ -8,6 +8,8 @@
 #include <limits>
 #include <numbers>
 
+#include <omp.h>
+
 #include "core/error.hpp"
 #include "core/lanes.hpp"
 #include "fem/fe_body_detail.hpp"
@@ -454,20 +456,34 @@ void FeBody<D>::stable_dt(StepLimit& limit) const {
     uint64_t who;
   };
   std::vector<Best> best(blocks.size(), Best{limit.dt, kNone});
+  const int nt = omp_get_max_threads();
+  std::vector<Best> of_thread(static_cast<size_t>(nt));
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
     const BulkViscosity& bv = parts[b.part].bulk_viscosity;
-    for (size_t e = own_begin(bi); e < own_end(bi); ++e) {
-      if (b.pt.status[e] & kEroded) continue;
-      const double c = b.pt.c[e];
-      const double l = b.length[e];
-      const double dkk = b.type == ElementType::Truss2 ? 0.0 : b.L[e].trace();
-      const double Q = dkk < 0.0 ? bv.linear * c + bv.quadratic * l * std::abs(dkk) : 0.0;
-      const double denom = Q + std::sqrt(Q * Q + c * c);
-      if (!(denom > 0.0)) continue;
-      const double dt = opt_.cfl * l / denom;
-      if (dt < best[bi].dt) best[bi] = Best{dt, e};
+    const size_t lo = own_begin(bi), hi = own_end(bi);
+    // Each thread the first smallest of its contiguous static share; merged in thread order
+    // with a strict <, that is the first smallest of the block: the serial loop's element.
+    std::fill(of_thread.begin(), of_thread.end(), Best{limit.dt, kNone});
+#pragma omp parallel num_threads(nt)
+    {
+      Best mine{limit.dt, kNone};
+#pragma omp for schedule(static) nowait
+      for (size_t e = lo; e < hi; ++e) {
+        if (b.pt.status[e] & kEroded) continue;
+        const double c = b.pt.c[e];
+        const double l = b.length[e];
+        const double dkk = b.type == ElementType::Truss2 ? 0.0 : b.L[e].trace();
+        const double Q = dkk < 0.0 ? bv.linear * c + bv.quadratic * l * std::abs(dkk) : 0.0;
+        const double denom = Q + std::sqrt(Q * Q + c * c);
+        if (!(denom > 0.0)) continue;
+        const double dt = opt_.cfl * l / denom;
+        if (dt < mine.dt) mine = Best{dt, e};
+      }
+      of_thread[static_cast<size_t>(omp_get_thread_num())] = mine;
     }
+    for (const Best& t : of_thread)
+      if (t.who != kNone && t.dt < best[bi].dt) best[bi] = t;
   }
   if (distributed()) {
     std::vector<uint8_t> mine(best.size() * sizeof(Best));
@@ -537,13 +553,15 @@ void FeBody<D>::check_state(double time) const {
       return fmt::format("rho = {:.6g}, e = {:.6g}, p = {:.6g}", b.pt.rho[e], b.pt.e[e], b.pt.p[e]);
     });
   });
-  size_t bad_node = kNone;
-  for (size_t i = 0; i < nodes.size(); ++i) {
+  FirstBad bad_node;  // the lowest-numbered node, as a serial loop would name
+  const size_t nn = nodes.size();
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < nn; ++i) {
     bool ok = true;
     for (int k = 0; k < D; ++k) ok = ok && std::isfinite(nodes.x[i][k]) && std::isfinite(nodes.v[i][k]);
-    if (!ok) { bad_node = i; break; }
+    if (!ok) bad_node.offer(i, "position or velocity is not finite");
   }
-  if (bad_node != kNone) throw NumericalError(describe_node(bad_node), time, "position or velocity is not finite");
+  if (bad_node.index != kNone) throw NumericalError(describe_node(bad_node.index), time, bad_node.what);
 }
 
 template class FeBody<1>;
