@@ -5,9 +5,8 @@
 //   - staged (rates(), update_materials(), internal_forces() over all elements in turn), the
 //     geometry kept per element in FeBlock::geom between the rates and the forces;
 //   - in one pass, element by element (FeBody::advance_points, fe_element_pass.cpp), the
-//     geometry in a local array: an element's nodes, geometry and state are used while in cache
-//     instead of being streamed through memory three times (a 3D block of 1e5 hexes moved about
-//     1.6 kB per element per step, 1 kB of it the geometry and L written and read back).
+//     geometry local: a run holds no geometry cache (392 B a hex, 128 a quad; the speed was
+//     measured the same, docs/validation.md, "FE elements in one pass").
 // Not a public API; formulas with their references are here, beside the code.
 #include <cmath>
 #include <cstddef>
