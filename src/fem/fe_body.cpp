@@ -24,6 +24,8 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 using fe::detail::kNone;
+using fe::detail::kParallelElements;
+using fe::detail::kParallelNodes;
 using fe::detail::FirstBad;
 using fe::detail::bulk_q;
 using fe::detail::cauchy;
@@ -229,14 +231,14 @@ void FeBody<D>::bad_elements(const BadPoints& bad, double time,
 template <int D>
 void FeBody<D>::kick(double dt) {
   const size_t n = nodes.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
   for (size_t i = 0; i < n; ++i) nodes.v[i] += dt * nodes.a[i];
 }
 
 template <int D>
 void FeBody<D>::drift(double dt) {
   const size_t n = nodes.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
   for (size_t i = 0; i < n; ++i) nodes.x[i] += dt * nodes.v[i];
 }
 
@@ -262,7 +264,7 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
         const bool axi = opt_.axisymmetric;
         b.geom.resize(fe::kQuadGeomStride * b.size());
         double* const geom = b.geom.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;  // eroded: no shape check, no rates
           fe::QuadGeom g;
@@ -278,7 +280,7 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
       if constexpr (D == 3) {
         b.geom.resize(fe::kHexGeomStride * b.size());
         double* const geom = b.geom.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;
           fe::HexGeom g;
@@ -292,7 +294,7 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
       }
     } else {  // truss: axial rate in the bar's own frame, L(0,0) = (v2 - v1).n / l
       const int* conn = b.conn.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         const int n1 = conn[2 * e], n2 = conn[2 * e + 1];
@@ -336,7 +338,7 @@ void FeBody<D>::materials_stage(double dt, double time, bool one_pass) {
     std::vector<uint8_t>& erode_flag = eroded_in_pass_[bi];
     if (b.type == ElementType::Truss2) {
       erode_flag.assign(ne, 0);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (hi - lo >= kParallelElements)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         update_truss(b, e, dt);
@@ -344,7 +346,7 @@ void FeBody<D>::materials_stage(double dt, double time, bool one_pass) {
       }
     } else if (!one_pass) {  // one pass: element_pass has updated them and set the flags
       erode_flag.assign(ne, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         if (fe::detail::update_point(b, part, mat, e, dt).status & kEroded) erode_flag[e] = 1;
@@ -431,7 +433,7 @@ void FeBody<D>::erode_bookkeeping(const std::vector<std::pair<size_t, size_t>>& 
 template <int D>
 void FeBody<D>::finish_forces(double dt) {
   const size_t nn = nodes.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= kParallelNodes)
   for (size_t i = 0; i < nn; ++i) {
     const double m = nodes.m[i];
     Vec<D> a = m > 0.0 ? (1.0 / m) * nodes.f[i] : Vec<D>{};
@@ -465,7 +467,7 @@ void FeBody<D>::stable_dt(StepLimit& limit) const {
     // Each thread the first smallest of its contiguous static share; merged in thread order
     // with a strict <, that is the first smallest of the block: the serial loop's element.
     std::fill(of_thread.begin(), of_thread.end(), Best{limit.dt, kNone});
-#pragma omp parallel num_threads(nt)
+#pragma omp parallel num_threads(nt) if (hi - lo >= kParallelNodes)
     {
       Best mine{limit.dt, kNone};
 #pragma omp for schedule(static) nowait
@@ -536,7 +538,7 @@ void FeBody<D>::check_state(double time) const {
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
     const size_t lo = own_begin(bi), hi = own_end(bi), g0 = b.global_offset;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelNodes)
     for (size_t e = lo; e < hi; ++e) {
       if (b.pt.status[e] & kEroded) continue;
       const double rho = b.pt.rho[e];
@@ -555,7 +557,7 @@ void FeBody<D>::check_state(double time) const {
   });
   FirstBad bad_node;  // the lowest-numbered node, as a serial loop would name
   const size_t nn = nodes.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= kParallelNodes)
   for (size_t i = 0; i < nn; ++i) {
     bool ok = true;
     for (int k = 0; k < D; ++k) ok = ok && std::isfinite(nodes.x[i][k]) && std::isfinite(nodes.v[i][k]);

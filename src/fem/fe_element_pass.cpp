@@ -35,7 +35,7 @@ void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
   std::vector<double>().swap(b.geom);  // no staged geometry (freed): each element's is local below
   if (b.type == ElementType::Quad4) {
     if constexpr (D == 2) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
       for (size_t e = lo; e < hi; ++e) {
         Vec<D>* f = fs + 4 * e;
         if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 4, hgp[e]); continue; }
@@ -53,7 +53,7 @@ void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
     }
   } else if (b.type == ElementType::Hex8) {
     if constexpr (D == 3) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
       for (size_t e = lo; e < hi; ++e) {
         Vec<D>* f = fs + 8 * e;
         if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 8, hgp[e]); continue; }
