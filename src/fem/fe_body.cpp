@@ -11,7 +11,6 @@
 #include <omp.h>
 
 #include "core/error.hpp"
-#include "core/lanes.hpp"
 #include "fem/fe_body_detail.hpp"
 #include "fem/fe_element_stages.hpp"
 #include "fem/fe_geometry_cache.hpp"
@@ -25,10 +24,8 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 using fe::detail::kNone;
 using fe::detail::kParallelElements;
-using fe::detail::kParallelNodes;
+using fe::detail::kParallelLight;
 using fe::detail::FirstBad;
-using fe::detail::bulk_q;
-using fe::detail::cauchy;
 
 // ---- construction ------------------------------------------------------------------------
 
@@ -89,6 +86,7 @@ FeBody<D>::FeBody(std::string name, const Mesh<D>& mesh, std::vector<FePart> par
   }
   slot_force_.assign(slots, Vec<D>{});
   hg_power_.resize(blocks.size());
+  eroded_in_pass_.resize(blocks.size());
   hg_energy_.assign(blocks.size(), 0.0);
   for (size_t bi = 0; bi < blocks.size(); ++bi) hg_power_[bi].assign(blocks[bi].size(), 0.0);
 
@@ -231,14 +229,14 @@ void FeBody<D>::bad_elements(const BadPoints& bad, double time,
 template <int D>
 void FeBody<D>::kick(double dt) {
   const size_t n = nodes.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+#pragma omp parallel for schedule(static) if (n >= kParallelLight)
   for (size_t i = 0; i < n; ++i) nodes.v[i] += dt * nodes.a[i];
 }
 
 template <int D>
 void FeBody<D>::drift(double dt) {
   const size_t n = nodes.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+#pragma omp parallel for schedule(static) if (n >= kParallelLight)
   for (size_t i = 0; i < n; ++i) nodes.x[i] += dt * nodes.v[i];
 }
 
@@ -269,11 +267,8 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
           if (b.pt.status[e] & kEroded) continue;  // eroded: no shape check, no rates
           fe::QuadGeom g;
           double rc, q[2];
-          if (fe::detail::quad_rates(b, e, nodes, axi, hourglass, g, rc, q, g0, bad)) {
-            double* const gc = geom + fe::kQuadGeomStride * e;
-            fe::store_quad_geometry(gc, g, rc);
-            if (hourglass) { gc[14] = q[0]; gc[15] = q[1]; }
-          }
+          if (fe::detail::quad_rates(b, e, nodes, axi, hourglass, g, rc, q, g0, bad))
+            fe::store_quad_geometry(geom + fe::kQuadGeomStride * e, g, rc, hourglass ? q : nullptr);
         }
       }
     } else if (b.type == ElementType::Hex8) {
@@ -285,11 +280,8 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
           if (b.pt.status[e] & kEroded) continue;
           fe::HexGeom g;
           double hv[12];
-          if (fe::detail::hex_rates(b, e, nodes, hourglass, g, hv, g0, bad)) {
-            double* const gc = geom + fe::kHexGeomStride * e;
-            fe::store_hex_geometry(gc, g);
-            if (hourglass) std::copy(hv, hv + 12, gc + 37);
-          }
+          if (fe::detail::hex_rates(b, e, nodes, hourglass, g, hv, g0, bad))
+            fe::store_hex_geometry(geom + fe::kHexGeomStride * e, g, hourglass ? hv : nullptr);
         }
       }
     } else {  // truss: axial rate in the bar's own frame, L(0,0) = (v2 - v1).n / l
@@ -328,7 +320,6 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
 template <int D>
 void FeBody<D>::materials_stage(double dt, double time, bool one_pass) {
   last_dt_ = dt;
-  eroded_in_pass_.resize(blocks.size());
   std::vector<std::pair<size_t, size_t>> eroded_now;
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
@@ -433,7 +424,7 @@ void FeBody<D>::erode_bookkeeping(const std::vector<std::pair<size_t, size_t>>& 
 template <int D>
 void FeBody<D>::finish_forces(double dt) {
   const size_t nn = nodes.size();
-#pragma omp parallel for schedule(static) if (nn >= kParallelNodes)
+#pragma omp parallel for schedule(static) if (nn >= kParallelLight)
   for (size_t i = 0; i < nn; ++i) {
     const double m = nodes.m[i];
     Vec<D> a = m > 0.0 ? (1.0 / m) * nodes.f[i] : Vec<D>{};
@@ -467,7 +458,7 @@ void FeBody<D>::stable_dt(StepLimit& limit) const {
     // Each thread the first smallest of its contiguous static share; merged in thread order
     // with a strict <, that is the first smallest of the block: the serial loop's element.
     std::fill(of_thread.begin(), of_thread.end(), Best{limit.dt, kNone});
-#pragma omp parallel num_threads(nt) if (hi - lo >= kParallelNodes)
+#pragma omp parallel num_threads(nt) if (hi - lo >= kParallelLight)
     {
       Best mine{limit.dt, kNone};
 #pragma omp for schedule(static) nowait
@@ -538,7 +529,7 @@ void FeBody<D>::check_state(double time) const {
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const FeBlock& b = blocks[bi];
     const size_t lo = own_begin(bi), hi = own_end(bi), g0 = b.global_offset;
-#pragma omp parallel for schedule(static) if (hi - lo >= kParallelNodes)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelLight)
     for (size_t e = lo; e < hi; ++e) {
       if (b.pt.status[e] & kEroded) continue;
       const double rho = b.pt.rho[e];
@@ -557,7 +548,7 @@ void FeBody<D>::check_state(double time) const {
   });
   FirstBad bad_node;  // the lowest-numbered node, as a serial loop would name
   const size_t nn = nodes.size();
-#pragma omp parallel for schedule(static) if (nn >= kParallelNodes)
+#pragma omp parallel for schedule(static) if (nn >= kParallelLight)
   for (size_t i = 0; i < nn; ++i) {
     bool ok = true;
     for (int k = 0; k < D; ++k) ok = ok && std::isfinite(nodes.x[i][k]) && std::isfinite(nodes.v[i][k]);

@@ -15,7 +15,7 @@ inline constexpr size_t kNone = std::numeric_limits<size_t>::max();
 /// threads sleep between regions; a small mesh's loops are shorter than that. Results are the
 /// same either way (each item independent, or per-thread results merged in order).
 inline constexpr size_t kParallelElements = 512;  // element loops (0.1-1 us an element)
-inline constexpr size_t kParallelNodes = 8192;    // node loops (a few ns a node)
+inline constexpr size_t kParallelLight = 8192;    // loops of a few ns an item: nodes, checks, the step size
 
 /// Cauchy stress sigma = s - (p + q) I of a point (q: bulk viscosity).
 inline Sym3 cauchy(const Sym3& s, double p) {

@@ -11,7 +11,6 @@ template <int D>
 bool FeBody<D>::advance_points(double dt, double time) {
   if (!one_pass_) return false;
   time_ = time;
-  last_dt_ = dt;  // the stiffness hourglass's step, before materials_stage sets it again
   rates_stage(dt, true);
   materials_stage(dt, time, true);
   forces_stage(true);
@@ -25,11 +24,9 @@ void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
   const Material& mat = *part.material;
   const size_t lo = own_begin(bi), hi = own_end(bi), g0 = b.global_offset;
   const bool hourglass = part.hourglass.coefficient > 0.0;
-  const ForceOptions fo{opt_.axisymmetric, part.hourglass.type == HourglassOptions::Type::Stiffness,
-                        part.hourglass.coefficient, dt};
+  const ForceOptions fo = fe::detail::force_options(part, opt_.axisymmetric, dt);
   Vec<D>* fs = slot_force_.data() + b.slot_offset;
   double* hgp = hg_power_[bi].data();
-  eroded_in_pass_.resize(blocks.size());
   std::vector<uint8_t>& eroded = eroded_in_pass_[bi];
   eroded.assign(b.size(), 0);
   std::vector<double>().swap(b.geom);  // no staged geometry (freed): each element's is local below

@@ -159,6 +159,10 @@ struct ForceOptions {
   double dt = 0.0;         // s, the step just taken (stiffness hourglass)
 };
 
+inline ForceOptions force_options(const FePart& part, bool axisymmetric, double dt) {
+  return {axisymmetric, part.hourglass.type == HourglassOptions::Type::Stiffness, part.hourglass.coefficient, dt};
+}
+
 /// An eroded element: no corner forces, no hourglass power.
 template <int D>
 inline void no_forces(Vec<D>* f, int corners, double& hg_power) {

@@ -16,15 +16,14 @@ void FeBody<D>::forces_stage(bool one_pass) {
   const double dt = last_dt_;
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     FeBlock& b = blocks[bi];
+    if (b.type != ElementType::Truss2 && one_pass) continue;  // element_pass has done them
     const FePart& part = parts[b.part];
     const size_t lo = own_begin(bi), hi = own_end(bi);  // this rank's elements
     const int* conn = b.conn.data();
     const double* const geom = b.geom.data();
     Vec<D>* fs = slot_force_.data() + b.slot_offset;
     double* hgp = hg_power_[bi].data();
-    const ForceOptions fo{opt_.axisymmetric, part.hourglass.type == HourglassOptions::Type::Stiffness,
-                          part.hourglass.coefficient, dt};
-    if (b.type != ElementType::Truss2 && one_pass) continue;  // element_pass has done them
+    const ForceOptions fo = fe::detail::force_options(part, opt_.axisymmetric, dt);
     const size_t stride = b.type == ElementType::Quad4 ? fe::kQuadGeomStride : fe::kHexGeomStride;
     if (b.type != ElementType::Truss2 && b.geom.size() != stride * b.size())
       throw std::logic_error("FeBody::internal_forces: no geometry of a staged rates() to reuse (call rates first)");
@@ -75,7 +74,7 @@ void FeBody<D>::forces_stage(bool one_pass) {
   }
   // Gather corner forces per node, in slot order.
   const size_t nn = nodes.size();
-#pragma omp parallel for schedule(static) if (nn >= fe::detail::kParallelNodes)
+#pragma omp parallel for schedule(static) if (nn >= fe::detail::kParallelLight)
   for (size_t i = 0; i < nn; ++i) {
     Vec<D> acc{};
     for (uint32_t k = node_slot_start_[i]; k < node_slot_start_[i + 1]; ++k) acc += slot_force_[node_slot_[k]];

@@ -18,7 +18,8 @@ namespace bastion::fe {
 inline constexpr size_t kQuadGeomStride = 16;
 inline constexpr size_t kHexGeomStride = 49;
 
-inline void store_quad_geometry(double* gc, const QuadGeom& g, double rc) {
+/// q: the hourglass mode rates (quad_hourglass_rates), or null without hourglass control.
+inline void store_quad_geometry(double* gc, const QuadGeom& g, double rc, const double* q) {
   gc[0] = g.area;
   for (int c = 0; c < 4; ++c) {
     gc[1 + c] = g.bx[c];
@@ -26,6 +27,7 @@ inline void store_quad_geometry(double* gc, const QuadGeom& g, double rc) {
     gc[9 + c] = g.gamma[c];
   }
   gc[13] = rc;
+  if (q) { gc[14] = q[0]; gc[15] = q[1]; }
 }
 
 /// The quad's hourglass mode rates q = sum_I v_iI gamma_I (x, y).
@@ -36,12 +38,15 @@ inline void quad_hourglass_rates(const QuadGeom& g, const double vx[4], const do
   q[1] = qy;
 }
 
-inline void store_hex_geometry(double* gc, const HexGeom& g) {
+/// hv: the hourglass base-vector rates (hex_hourglass_rates), or null without hourglass control.
+inline void store_hex_geometry(double* gc, const HexGeom& g, const double* hv) {
   gc[0] = g.vol;
   for (int j = 0; j < 3; ++j)
     for (int c = 0; c < 8; ++c) gc[1 + 8 * j + c] = g.b[j][c];
   for (int m = 0; m < 4; ++m)
     for (int j = 0; j < 3; ++j) gc[25 + 3 * m + j] = g.ahg[m][j];
+  if (hv)
+    for (int k = 0; k < 12; ++k) gc[37 + k] = hv[k];
 }
 
 /// hv[4 i + a] = sum_I v_iI Gamma_aI per direction i and mode a (v: [3][8] node velocities).

@@ -39,7 +39,7 @@ std::vector<typename FeBody<D>::PartSummary> FeBody<D>::summarize(bool masses) c
   // Each thread its own exact sums, merged after: exact, so the same bits for any thread count.
   const size_t ns = sums.size();
   std::vector<ExactSum> part_sums(ns * static_cast<size_t>(omp_get_max_threads()));
-#pragma omp parallel if (element_count() >= fe::detail::kParallelNodes)
+#pragma omp parallel if (element_count() >= fe::detail::kParallelLight)
   {
     ExactSum* const mine = part_sums.data() + ns * static_cast<size_t>(omp_get_thread_num());
     for (size_t bi = 0; bi < blocks.size(); ++bi) {
