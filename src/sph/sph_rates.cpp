@@ -48,6 +48,14 @@ void SphSystem<D>::rates(double dt) {
     active_[k] = (p.pt.status[src] & kEroded) ? 0 : 1;
   }
   choose_evaluated(dt);  // individual steps: who is evaluated this step (everyone without them)
+  // delta-SPH density diffusion (Molteni & Colagrossi 2009), summed in the pair loop below over
+  // the same pairs in the same order: D_i = delta h_ij c_ij 2 sum_j (rho_j - rho_i) |f_ij| V_j,
+  // f = (dW/dr)/r, the Brookshaw Laplacian of the density; pairs of one material only (a density
+  // jump between materials is physical); on strength materials.
+  const bool diffuse = opt_.density_diffusion > 0.0;
+  if (diffuse) rho_diff_.assign(n, 0.0);
+  const double* const rho = p.pt.rho.data();
+  const double* const snd = p.pt.c.data();
   // Owned particles only (distributed: the halo's rates come from their owners).
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = own0_; i < own1_; ++i) {
@@ -90,6 +98,10 @@ void SphSystem<D>::rates(double dt) {
       ++cand;
     }
     kernel_.grad_over_r_support(cf, sup_i, cand);
+    const int mat_i = p.material[i];
+    const bool diffuse_i = diffuse && strength_[mat_i];
+    const double rhoi = rho[i], ci = snd[i];
+    double diff = 0.0;
     uint32_t cnt = 0;
     for (uint32_t c = 0; c < cand; ++c) {
       const double f = cf[c];
@@ -100,8 +112,11 @@ void SphSystem<D>::rates(double dt) {
       ++cnt;
       const sph::RatesRecord<D>& q = pk[j];
       sph::add_gradient_pair<D>(q.v() - vi, xi - q.x(), q.vol() * f, LsT, BsT);
+      if (diffuse_i && p.material[j < n ? j : p.ghost_source[j]] == mat_i)
+        diff += 0.25 * (hi + q.h()) * (ci + snd[j]) * (rho[j] - rhoi) * (-f) * q.vol();
     }
     pair_n_[i] = cnt;
+    if (diffuse_i) rho_diff_[i] = 2.0 * opt_.density_diffusion * diff;
     Mat3 L;
     Eigen::Matrix<double, D, D> B;
     for (int a = 0; a < D; ++a)
@@ -114,7 +129,6 @@ void SphSystem<D>::rates(double dt) {
     p.L[i] = L;
   }
   pair_cache_ok_ = true;
-  density_diffusion_rates();
   // Second pass (the first one reads the densities of neighbours): the volumes the sums just
   // used are kept as the forces' weights (eta_w), so continuity, momentum and energy use one set
   // of volumes and energy stays exact; then density and the next smoothing length advance.
@@ -142,26 +156,6 @@ void SphSystem<D>::rates(double dt) {
   }
   update_viscosity_switch(opt_, n, dt, p.L, p.material, switch_on_, p.h, p.pt.c, active_, p.visc_q, p.divv_prev,
                           individual_steps() && dt > 0.0 ? &eval_ : nullptr, &span_);
-}
-
-template <int D>
-void SphSystem<D>::density_diffusion_rates() {
-  // delta-SPH (Molteni & Colagrossi 2009): D_i = delta h_ij c_ij 2 sum_j (rho_j - rho_i) |f_ij| V_j,
-  // f = (dW/dr)/r, the Brookshaw Laplacian of the density over the step's pair cache; pairs of
-  // one material only (a density jump between materials is physical). On strength materials.
-  if (!(opt_.density_diffusion > 0.0)) return;
-  rho_diff_.assign(p.n_real, 0.0);
-  const sph::RatesRecord<D>* const pk = rpk_.data();
-#pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = own0_; i < own1_; ++i) {
-    if (!eval_[i] || !active_[i] || !strength_[p.material[i]]) continue;
-    const double rhoi = p.pt.rho[i], hi = p.h[i], ci = p.pt.c[i];
-    double acc = 0.0;
-    for_same_material_pairs(i, [&](uint32_t j, double f) {
-      acc += 0.25 * (hi + p.h[j]) * (ci + p.pt.c[j]) * (p.pt.rho[j] - rhoi) * (-f) * pk[j].vol();
-    });
-    rho_diff_[i] = 2.0 * opt_.density_diffusion * acc;
-  }
 }
 
 template <int D>

@@ -222,8 +222,6 @@ class SphSystem final : public Body<D> {
   size_t rebuilds_since_sort_ = 0;
   std::vector<uint8_t> carried_;  // set_carried()
 
-  /// rho_diff_ from this step's pair cache (delta-SPH; empty when off).
-  void density_diffusion_rates();
   /// p_tension_ from this step's pair cache and the pressures at the step's start.
   void tension_pressure_average();
   /// Fill pair_j_, pair_f_, pair_n_ from the current x and h (what rates() does on the way).
