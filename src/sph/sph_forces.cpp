@@ -176,11 +176,12 @@ void SphSystem<D>::internal_forces(double time) {
       }
       const double mf = mj * f;
       acc += g * mf;
-      // Viscous heating (the dissipative part of the pair work).
-      if (visc != 0.0) {
-        de += 0.5 * mf * visc * vr;
-        de_visc += 0.5 * mf * visc * vr;
-      }
+      // Viscous heating (the dissipative part of the pair work), added on every pair: a receding
+      // pair has visc = 0 and adds a zero (de and de_visc are never -0, so the sums keep their
+      // bits), and approach and recession alternate along a list as no branch predictor learns.
+      const double heat = 0.5 * mf * visc * vr;
+      de += heat;
+      de_visc += heat;
     }
     // rho_w: the density of the weights (eta_w / r axisymmetric), used by the hoop term.
     const double rho_w = axi ? eti / std::abs(p.x[i][0]) : eti;
