@@ -12,24 +12,6 @@
 
 namespace bastion {
 
-namespace {
-// A particle's candidate partners between the passes of the rates loop (one per thread, grown to
-// the longest neighbour list seen): index, r^2 then the kernel factor f, and h_i + h_j.
-struct RatesScratch {
-  std::vector<uint32_t> j;
-  std::vector<double> f, sup;
-  struct Arrays { uint32_t* j; double *f, *sup; };
-  Arrays arrays(size_t n) {
-    if (j.size() < n) {
-      j.resize(2 * n);
-      f.resize(2 * n);
-      sup.resize(2 * n);
-    }
-    return {j.data(), f.data(), sup.data()};
-  }
-};
-}  // namespace
-
 template <int D>
 void SphSystem<D>::rates(double dt) {
   const size_t n = p.n_real;
@@ -94,14 +76,16 @@ void SphSystem<D>::rates(double dt) {
     const double hi = p.h[i];
     uint32_t* const cj = pair_j_.data() + offs[i];
     double* const cf = pair_f_.data() + offs[i];
-    // Three passes, each pair's arithmetic as in one: the partners inside the support (their r^2
-    // and h_i + h_j), their kernel factors at once (vectorised: sqrt and divisions dominate),
-    // then the sums in partner order over those with f != 0. The candidates (the skin's
-    // included) stay in this thread's scratch; only the kept pairs go to the cache.
-    thread_local RatesScratch scratch;
-    const RatesScratch::Arrays sc = scratch.arrays(nlist_.neighbors(i).size());
-    // The candidate is written whatever the test says and kept by advancing the count: about a
-    // third of a list lies in the skin, in no order a branch predictor could learn.
+    // Three passes, each pair's arithmetic as in one: the partners inside the support (r^2 held
+    // in cf), their kernel factors at once (vectorised: sqrt and divisions dominate), then the
+    // sums in partner order over those with f != 0.
+    thread_local std::vector<double> sup_of;
+    if (sup_of.size() < nlist_.neighbors(i).size()) sup_of.resize(2 * nlist_.neighbors(i).size());
+    double* const sup_i = sup_of.data();
+    // Each candidate is written whatever the test says and kept by advancing the count: about a
+    // third of a list lies in the skin, in an order no branch predictor learns once the
+    // particles are disordered (docs/validation.md, Speed: a disordered target gains much, a
+    // regular lattice, which the branch predicted, loses a little).
     uint32_t cand = 0;
     for (uint32_t j : nlist_.neighbors(i)) {
       const sph::RatesRecord<D>& q = pk[j];
@@ -110,21 +94,21 @@ void SphSystem<D>::rates(double dt) {
       // Outside the support 2 h_ij = h_i + h_j with a margin far above round-off: the exact
       // test of the kernel would give f = 0 too, so skipping sqrt and division changes nothing.
       const double sup = hi + q.h();
-      sc.j[cand] = j;
-      sc.f[cand] = r2;
-      sc.sup[cand] = sup;
-      cand += static_cast<uint32_t>(active_[j] != 0 && !(r2 > sup * sup * (1.0 + 1e-9)));
+      cj[cand] = j;
+      cf[cand] = r2;
+      sup_i[cand] = sup;
+      cand += static_cast<uint32_t>(active_[j]) & static_cast<uint32_t>(!(r2 > sup * sup * (1.0 + 1e-9)));
     }
-    kernel_.grad_over_r_support(sc.f, sc.sup, cand);
+    kernel_.grad_over_r_support(cf, sup_i, cand);
     const int mat_i = p.material[i];
     const bool diffuse_i = diffuse && strength_[mat_i];
     const double rhoi = rho[i], ci = snd[i];
     double diff = 0.0;
     uint32_t cnt = 0;
     for (uint32_t c = 0; c < cand; ++c) {
-      const double f = sc.f[c];
+      const double f = cf[c];
       if (f == 0.0) continue;
-      const uint32_t j = sc.j[c];
+      const uint32_t j = cj[c];
       cj[cnt] = j;  // kept for the forces of this step (same x and h there)
       cf[cnt] = f;
       ++cnt;
