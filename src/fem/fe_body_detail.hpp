@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "core/parallel.hpp"
 #include "core/tensor.hpp"
 #include "fem/fe_body.hpp"
 
@@ -10,12 +11,9 @@ namespace bastion::fe::detail {
 
 inline constexpr size_t kNone = std::numeric_limits<size_t>::max();
 
-/// Loops shorter than these run on one thread (the `if` clause of their parallel regions):
-/// starting a region costs microseconds, and far more with OMP_WAIT_POLICY=PASSIVE, when the
-/// threads sleep between regions; a small mesh's loops are shorter than that. Results are the
-/// same either way (each item independent, or per-thread results merged in order).
-inline constexpr size_t kParallelElements = 512;  // element loops (0.1-1 us an element)
-inline constexpr size_t kParallelLight = 8192;    // loops of a few ns an item: nodes, checks, the step size
+/// Loops shorter than these run on one thread (core/parallel.hpp).
+inline constexpr size_t kParallelElements = kParallelHeavy;  // element loops (0.1-1 us an element)
+using bastion::kParallelLight;                               // nodes, checks, the step size
 
 /// Cauchy stress sigma = s - (p + q) I of a point (q: bulk viscosity).
 inline Sym3 cauchy(const Sym3& s, double p) {

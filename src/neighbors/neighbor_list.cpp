@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/parallel.hpp"
+
 namespace bastion {
 
 namespace {
@@ -425,7 +427,7 @@ bool NeighborList<D>::needs_rebuild(std::span<const Vec<D>> x, std::span<const d
   const size_t n = x.size();
   const double half_kappa = 0.5 * kappa_;
   bool any = false;
-#pragma omp parallel for schedule(static) reduction(|| : any)
+#pragma omp parallel for schedule(static) reduction(|| : any) if (n >= kParallelLight)
   for (size_t i = 0; i < n; ++i) {
     const double moved = norm(x[i] - x_build_[i]);
     const double grown = half_kappa * std::max(0.0, h[i] - h_build_[i]);

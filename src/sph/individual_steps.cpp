@@ -25,6 +25,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/parallel.hpp"
 #include "sph/sph_system.hpp"
 
 namespace bastion {
@@ -70,7 +71,7 @@ void SphSystem<D>::choose_evaluated(double dt) {
   // 6 times its energy error: docs/validation.md.)
   const double ahead = dt * (1.0 + opt_.dt_growth);
   uint64_t ev = 0, act = 0;
-#pragma omp parallel for schedule(static) reduction(+ : ev, act)
+#pragma omp parallel for schedule(static) reduction(+ : ev, act) if (p.n_real >= kParallelLight)
   for (size_t i = own0_; i < own1_; ++i) {
     span_[i] = p.tau[i] + dt;
     bool e = true;
@@ -93,7 +94,7 @@ void SphSystem<D>::hold_rates(double dt) {
   if (!individual_steps()) return;
   const size_t n = p.n_real;
   // The evaluated: close the span (trapezoidal), restart the clock, their own stable step.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i]) {
       p.tau[i] += dt;
@@ -111,7 +112,7 @@ void SphSystem<D>::hold_rates(double dt) {
   // that would stay held past this particle's step is woken for the next one.
   const uint32_t* const offs = nlist_.offsets().data();
   const double cap = opt_.individual_steps * dt;
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (p.n_real >= kParallelHeavy)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i] || !active_[i]) continue;
     const double mine = p.dt_self[i];

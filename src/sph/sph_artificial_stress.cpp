@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "core/store.hpp"
 #include "sph/sph_system.hpp"
 
@@ -19,7 +20,7 @@ void SphSystem<D>::compute_artificial_stress() {
   const bool axi = opt_.axisymmetric;
   art_stress_.resize(p.size());
   as_on_.resize(p.size());
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(dynamic, 1024) if (p.n_real >= kParallelHeavy)
   for (size_t i = 0; i < n; ++i) {
     Sym3 R{};
     if (strength_[p.material[i]] && !(p.pt.status[i] & kEroded)) {

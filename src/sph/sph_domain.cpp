@@ -18,6 +18,7 @@
 #include <limits>
 #include <numeric>
 
+#include "core/parallel.hpp"
 #include "core/error.hpp"
 #include "solver/state_visitor.hpp"
 #include "sph/sph_system.hpp"
@@ -155,7 +156,7 @@ void SphSystem<D>::sort_particles(double time) {
   if (global) extent = comm_->max(extent);
   if (total > 0) {
     const MortonGrid<D> grid = morton_grid<D>(lo, extent, Kernel<D>::kSupport * hmean);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
     for (size_t i = 0; i < n; ++i) p.order_key[i] = grid.code(p.x[i]);
   }
   const std::vector<uint32_t> perm = key_order(p);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "sph/pair_physics.hpp"
 #include "sph/sph_system.hpp"
 
@@ -52,7 +53,7 @@ void SphSystem<D>::internal_forces(double time) {
   fpk_.resize(p.size());
   Rec* const pk = fpk_.data();
   if (use_as) as_cols_.resize(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t k = 0; k < p.size(); ++k) {
     double* const rd = pk[k].d;
     for (int a = 0; a < D; ++a) { rd[Rec::kX + a] = p.x[k][a]; rd[Rec::kV + a] = p.vp[k][a]; }
@@ -82,7 +83,7 @@ void SphSystem<D>::internal_forces(double time) {
   }
   const uint32_t* const offs = nlist_.offsets().data();
   const uint8_t* const as_flag = as_on_.data();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (p.n_real >= kParallelHeavy)
   for (size_t i = own0_; i < own1_; ++i) {  // owned particles (the halo's forces are their owners')
     Lanes<D> acc{};
     double de = 0.0, de_visc = 0.0, mu_max = 0.0;

@@ -3,6 +3,7 @@
 // lists and refreshed every step from its source.
 #include <algorithm>
 
+#include "core/parallel.hpp"
 #include "core/error.hpp"
 #include "sph/sph_system.hpp"
 
@@ -57,7 +58,7 @@ void SphSystem<D>::rebuild_ghosts() {
 template <int D>
 void SphSystem<D>::refresh_ghost_kinematics() {
   const size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t g = p.n_real; g < n; ++g) {
     const size_t s = p.ghost_source[g];
     const uint8_t chain = p.ghost_flip[g];
@@ -77,7 +78,7 @@ template <int D>
 void SphSystem<D>::refresh_ghost_state() {
   const size_t n = p.size();
   if (any_art_stress_) { art_stress_.resize(n); as_on_.resize(n); }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t g = p.n_real; g < n; ++g) {
     const size_t s = p.ghost_source[g];
     p.m[g] = p.m[s];

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "sph/gradient_correction.hpp"
 #include "sph/pair_physics.hpp"
 #include "sph/sph_system.hpp"
@@ -19,10 +20,10 @@ void SphSystem<D>::rates(double dt) {
   // Predicted end-of-step velocity v_{n+1} ~ v_{n+1/2} + dt/2 a_n: the rates and the forces of
   // this step both see it, so the work of the new forces and the heat they make pair up to
   // second order in dt (as in leapfrog SPH codes, e.g. Price et al. 2018, Phantom, Sec. 2.3).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = 0; i < n; ++i) p.vp[i] = p.v[i] + 0.5 * dt * p.a[i];
   const size_t np = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t g = n; g < np; ++g) {
     p.vp[g] = p.vp[p.ghost_source[g]];
     for (size_t pi = 0; pi < planes_.size(); ++pi)
@@ -41,7 +42,7 @@ void SphSystem<D>::rates(double dt) {
   // closes the step's forces (with zero stress), so its pairs' work matches the stress power of
   // the rates, and leaves every sum from the next step on.
   active_.resize(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t k = 0; k < p.size(); ++k) {
     pk[k] = sph::RatesRecord<D>(p.x[k], p.vp[k], p.h[k], planar_volume(k));
     const size_t src = k < n ? k : p.ghost_source[k];
@@ -57,7 +58,7 @@ void SphSystem<D>::rates(double dt) {
   const double* const rho = p.pt.rho.data();
   const double* const snd = p.pt.c.data();
   // Owned particles only (distributed: the halo's rates come from their owners).
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (p.n_real >= kParallelHeavy)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i]) {  // held (individual steps): L and B^-1 of its last evaluation
       pair_n_[i] = 0;
@@ -134,7 +135,7 @@ void SphSystem<D>::rates(double dt) {
   // Second pass (the first one reads the densities of neighbours): the volumes the sums just
   // used are kept as the forces' weights (eta_w), so continuity, momentum and energy use one set
   // of volumes and energy stays exact; then density and the next smoothing length advance.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i]) continue;  // held: its density, weights and h stay (h_next = h)
     const double st = span(i, dt);  // the time this evaluation covers (dt without individual steps)
@@ -167,7 +168,7 @@ void SphSystem<D>::tension_pressure_average() {
   // smooth field is kept to second order; a particle-scale (checkerboard) mode is averaged out.
   p_tension_.assign(p.n_real, 0.0);
   const sph::RatesRecord<D>* const pk = rpk_.data();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (p.n_real >= kParallelHeavy)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i]) continue;  // held: no material update reads it
     const double w0 = pk[i].vol() * kernel_.value(0.0, p.h[i]);
@@ -198,7 +199,7 @@ void SphSystem<D>::fill_pair_cache() {
   pair_f_.resize(nlist_.pair_count());
   pair_n_.resize(n);
   const uint32_t* const offs = nlist_.offsets().data();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (p.n_real >= kParallelHeavy)
   for (size_t i = own0_; i < own1_; ++i) {
     uint32_t cnt = 0;
     if (active_[i]) {

@@ -1,3 +1,4 @@
+#include "core/parallel.hpp"
 #include "sph/sph_system.hpp"
 
 #include <fmt/format.h>
@@ -92,7 +93,7 @@ void SphSystem<D>::kick(double dt) {
   // Every particle, eroded ones too: an eroded particle has no internal force and no heating
   // (internal_forces leaves a = 0, de = 0), so it flies on with its velocity and body forces
   // (gravity), and the momentum it carries stays in the total.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = 0; i < n; ++i) {
     p.v[i] += dt * p.a[i];
     p.pt.e[i] += dt * p.de[i];
@@ -113,7 +114,7 @@ void SphSystem<D>::hold_at_walls() {
   const MirrorPlane* const pl = planes_.data();
   const size_t np = planes_.size();
   const double inv_hf = 1.0 / opt_.h_factor;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = 0; i < n; ++i) {
     if (p.pt.status[i] & kEroded) continue;  // out of the continuum: flies on
     const double dp = p.h[i] * inv_hf;
@@ -136,7 +137,7 @@ void SphSystem<D>::drift(double dt) {
   const size_t n = p.n_real;
   const MirrorPlane* const pl = planes_.data();
   const size_t np = planes_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = 0; i < n; ++i) {
     p.x[i] += dt * p.v[i];
     // A particle that a step carried through a mirror plane (symmetry plane or wall) comes back
@@ -194,7 +195,7 @@ template <int D>
 void SphSystem<D>::finish_forces(double dt) {
   pair_cache_ok_ = false;  // h advances
   const size_t n = p.n_real;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = 0; i < n; ++i) p.h[i] = p.h_next[i];
   for (size_t g = n; g < p.size(); ++g) p.h[g] = p.h[p.ghost_source[g]];
   hold_rates(dt);  // individual steps (after the interactions' forces: a is whole)
@@ -207,7 +208,7 @@ void SphSystem<D>::update_materials(double dt, double time) {
   const bool averaged = opt_.tension_average && dt > 0.0;
   if (eval_.size() != p.n_real) choose_evaluated(0.0);  // a caller that did not run the rates: everyone
   if (averaged) tension_pressure_average();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (p.n_real >= kParallelHeavy)
   for (size_t i = own0_; i < own1_; ++i) {
     if (!eval_[i]) continue;  // held (individual steps): its state stays that of its last evaluation
     PointState st = p.pt.gather(i);
@@ -255,7 +256,7 @@ void SphSystem<D>::stable_dt(StepLimit& limit) const {
   // Each SPH body's smallest step too (the time-step report): a min, so the same in any order.
   const double inf = std::numeric_limits<double>::infinity();
   body_dt_.assign(body_names_.size(), inf);
-#pragma omp parallel
+#pragma omp parallel if (p.n_real >= kParallelLight)
   {
     double tbest = limit.dt;
     size_t twho = n;
@@ -357,7 +358,7 @@ void SphSystem<D>::check_state(double time) const {
   // Every bad particle is counted; the message names the five worst (non-finite values first,
   // then the most negative density or h), the error itself the worst one.
   BadPoints bad;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (p.n_real >= kParallelLight)
   for (size_t i = own0_; i < own1_; ++i) {
     const double rho = p.pt.rho[i], h = p.h[i];
     if (!(std::isfinite(rho) && rho > 0.0)) bad.offer(i, BadPoints::below_zero(rho), "density is not finite and positive");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
+
 namespace bastion {
 
 void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const std::vector<Mat3>& L,
@@ -14,7 +16,7 @@ void update_viscosity_switch(const SphOptions& opt, size_t n, double dt, const s
   if (opt.viscosity_switch == ViscositySwitch::None) return;
   const double qmin = opt.alpha > 0.0 ? std::clamp(opt.alpha_min / opt.alpha, 0.0, 1.0) : 1.0;
   const double l = opt.switch_decay;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelLight)
   for (size_t i = 0; i < n; ++i) {
     if (!on_material[material[i]]) { q[i] = 1.0; continue; }
     const Mat3& Li = L[i];
