@@ -10,10 +10,11 @@
 using namespace bastion;
 
 namespace {
-uint64_t run_checksum(int threads, double individual_steps = 1.0, double* evaluated = nullptr) {
+uint64_t run_checksum(int threads, double individual_steps = 1.0, double* evaluated = nullptr,
+                      double spacing = 0.02) {
   omp_set_num_threads(threads);
   Params root = test::load_example("sedov-2d.toml");
-  test::set_all_bodies(root, "spacing", 0.02);
+  test::set_all_bodies(root, "spacing", spacing);
   test::set_number(test::sub(root, "run"), "end_time", 0.05);
   root.set_path("sph.individual_steps", individual_steps, SourceLoc{"test override"});
   Model<2> model = build_model<2>(root);
@@ -42,6 +43,15 @@ uint64_t run_checksum(int threads, double individual_steps = 1.0, double* evalua
 TEST(Threads, OneAndTwoThreadsBitIdentical) {
   const uint64_t a = run_checksum(1), b = run_checksum(2);
   std::printf("checksums: 1 thread %016llx, 2 threads %016llx\n", (unsigned long long)a, (unsigned long long)b);
+  EXPECT_EQ(a, b);
+}
+
+// At 0.02 m (2 500 particles) the light loops run on one thread (core/parallel.hpp: below 8 192
+// particles); at 0.01 m (10 000) every SPH loop is split between the threads.
+TEST(Threads, OneAndTwoThreadsBitIdenticalAboveTheSerialGates) {
+  const uint64_t a = run_checksum(1, 1.0, nullptr, 0.01), b = run_checksum(2, 1.0, nullptr, 0.01);
+  std::printf("10 000 particles: checksums 1 thread %016llx, 2 threads %016llx\n", (unsigned long long)a,
+              (unsigned long long)b);
   EXPECT_EQ(a, b);
 }
 
