@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "fem/fe_body_detail.hpp"
 #include "fem/fe_element_stages.hpp"
 #include "fem/fe_geometry_cache.hpp"
@@ -23,8 +24,6 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 using fe::detail::kNone;
-using fe::detail::kParallelElements;
-using fe::detail::kParallelLight;
 using fe::detail::FirstBad;
 
 // ---- construction ------------------------------------------------------------------------
@@ -262,7 +261,7 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
         const bool axi = opt_.axisymmetric;
         b.geom.resize(fe::kQuadGeomStride * b.size());
         double* const geom = b.geom.data();
-#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;  // eroded: no shape check, no rates
           fe::QuadGeom g;
@@ -275,7 +274,7 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
       if constexpr (D == 3) {
         b.geom.resize(fe::kHexGeomStride * b.size());
         double* const geom = b.geom.data();
-#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) continue;
           fe::HexGeom g;
@@ -286,7 +285,7 @@ void FeBody<D>::rates_stage(double dt, bool one_pass) {
       }
     } else {  // truss: axial rate in the bar's own frame, L(0,0) = (v2 - v1).n / l
       const int* conn = b.conn.data();
-#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         const int n1 = conn[2 * e], n2 = conn[2 * e + 1];
@@ -329,7 +328,7 @@ void FeBody<D>::materials_stage(double dt, double time, bool one_pass) {
     std::vector<uint8_t>& erode_flag = eroded_in_pass_[bi];
     if (b.type == ElementType::Truss2) {
       erode_flag.assign(ne, 0);
-#pragma omp parallel for schedule(dynamic, 64) if (hi - lo >= kParallelElements)
+#pragma omp parallel for schedule(dynamic, 64) if (hi - lo >= kParallelHeavy)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         update_truss(b, e, dt);
@@ -337,7 +336,7 @@ void FeBody<D>::materials_stage(double dt, double time, bool one_pass) {
       }
     } else if (!one_pass) {  // one pass: element_pass has updated them and set the flags
       erode_flag.assign(ne, 0);
-#pragma omp parallel for schedule(static) if (hi - lo >= kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
       for (size_t e = lo; e < hi; ++e) {
         if (b.pt.status[e] & kEroded) continue;
         if (fe::detail::update_point(b, part, mat, e, dt).status & kEroded) erode_flag[e] = 1;

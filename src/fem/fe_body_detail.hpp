@@ -3,17 +3,12 @@
 #include <cstddef>
 #include <limits>
 
-#include "core/parallel.hpp"
 #include "core/tensor.hpp"
 #include "fem/fe_body.hpp"
 
 namespace bastion::fe::detail {
 
 inline constexpr size_t kNone = std::numeric_limits<size_t>::max();
-
-/// Loops shorter than these run on one thread (core/parallel.hpp).
-inline constexpr size_t kParallelElements = kParallelHeavy;  // element loops (0.1-1 us an element)
-using bastion::kParallelLight;                               // nodes, checks, the step size
 
 /// Cauchy stress sigma = s - (p + q) I of a point (q: bulk viscosity).
 inline Sym3 cauchy(const Sym3& s, double p) {

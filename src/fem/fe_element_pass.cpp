@@ -1,5 +1,6 @@
 // FeBody::advance_points: the step's three element stages with each quad or hex taken through
 // all three at once (fem/fe_element_stages.hpp: the kernels, and why).
+#include "core/parallel.hpp"
 #include "fem/fe_body.hpp"
 #include "fem/fe_element_stages.hpp"
 
@@ -32,7 +33,7 @@ void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
   std::vector<double>().swap(b.geom);  // no staged geometry (freed): each element's is local below
   if (b.type == ElementType::Quad4) {
     if constexpr (D == 2) {
-#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
       for (size_t e = lo; e < hi; ++e) {
         Vec<D>* f = fs + 4 * e;
         if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 4, hgp[e]); continue; }
@@ -50,7 +51,7 @@ void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
     }
   } else if (b.type == ElementType::Hex8) {
     if constexpr (D == 3) {
-#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
       for (size_t e = lo; e < hi; ++e) {
         Vec<D>* f = fs + 8 * e;
         if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 8, hgp[e]); continue; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/parallel.hpp"
 #include "fem/fe_body.hpp"
 #include "fem/fe_element_stages.hpp"
 
@@ -29,7 +30,7 @@ void FeBody<D>::forces_stage(bool one_pass) {
       throw std::logic_error("FeBody::internal_forces: no geometry of a staged rates() to reuse (call rates first)");
     if (b.type == ElementType::Quad4) {
       if constexpr (D == 2) {
-#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) fe::detail::no_forces(fs + 4 * e, 4, hgp[e]);
           else fe::detail::quad_forces(b, e, fe::quad_force_geom(geom + fe::kQuadGeomStride * e), fe::detail::force_state(b, e), fo, fs + 4 * e, hgp[e]);
@@ -37,7 +38,7 @@ void FeBody<D>::forces_stage(bool one_pass) {
       }
     } else if (b.type == ElementType::Hex8) {
       if constexpr (D == 3) {
-#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
         for (size_t e = lo; e < hi; ++e) {
           if (b.pt.status[e] & kEroded) fe::detail::no_forces(fs + 8 * e, 8, hgp[e]);
           else fe::detail::hex_forces(b, e, fe::hex_force_geom(geom + fe::kHexGeomStride * e), fe::detail::force_state(b, e), fo, fs + 8 * e, hgp[e]);
@@ -47,7 +48,7 @@ void FeBody<D>::forces_stage(bool one_pass) {
       // Truss: tension N > 0 pulls the end nodes together: f_1 = N n, f_2 = -N n.
       // Axisymmetric: N is per metre of circumference, the force per radian N r_c (no hoop
       // stiffness: the bars run along the meridian).
-#pragma omp parallel for schedule(static) if (hi - lo >= fe::detail::kParallelElements)
+#pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
       for (size_t e = lo; e < hi; ++e) {
         const int n1 = conn[2 * e], n2 = conn[2 * e + 1];
         const Vec<D> dx = nodes.x[n2] - nodes.x[n1];
@@ -74,7 +75,7 @@ void FeBody<D>::forces_stage(bool one_pass) {
   }
   // Gather corner forces per node, in slot order.
   const size_t nn = nodes.size();
-#pragma omp parallel for schedule(static) if (nn >= fe::detail::kParallelLight)
+#pragma omp parallel for schedule(static) if (nn >= kParallelLight)
   for (size_t i = 0; i < nn; ++i) {
     Vec<D> acc{};
     for (uint32_t k = node_slot_start_[i]; k < node_slot_start_[i + 1]; ++k) acc += slot_force_[node_slot_[k]];

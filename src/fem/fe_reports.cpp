@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/exact_sum.hpp"
+#include "core/parallel.hpp"
 #include "fem/fe_body.hpp"
 #include "fem/fe_body_detail.hpp"
 
@@ -39,7 +40,7 @@ std::vector<typename FeBody<D>::PartSummary> FeBody<D>::summarize(bool masses) c
   // Each thread its own exact sums, merged after: exact, so the same bits for any thread count.
   const size_t ns = sums.size();
   std::vector<ExactSum> part_sums(ns * static_cast<size_t>(omp_get_max_threads()));
-#pragma omp parallel if (element_count() >= fe::detail::kParallelLight)
+#pragma omp parallel if (element_count() >= kParallelLight)
   {
     ExactSum* const mine = part_sums.data() + ns * static_cast<size_t>(omp_get_thread_num());
     for (size_t bi = 0; bi < blocks.size(); ++bi) {

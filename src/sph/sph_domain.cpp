@@ -18,8 +18,8 @@
 #include <limits>
 #include <numeric>
 
-#include "core/parallel.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "solver/state_visitor.hpp"
 #include "sph/sph_system.hpp"
 

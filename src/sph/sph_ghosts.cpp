@@ -3,8 +3,8 @@
 // lists and refreshed every step from its source.
 #include <algorithm>
 
-#include "core/parallel.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "sph/sph_system.hpp"
 
 namespace bastion {

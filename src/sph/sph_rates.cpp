@@ -115,7 +115,7 @@ void SphSystem<D>::rates(double dt) {
       ++cnt;
       const sph::RatesRecord<D>& q = pk[j];
       sph::add_gradient_pair<D>(q.v() - vi, xi - q.x(), q.vol() * f, LsT, BsT);
-      if (diffuse_i && p.material[j < n ? j : p.ghost_source[j]] == mat_i)
+      if (diffuse_i && partner_material(j) == mat_i)
         diff += 0.25 * (hi + q.h()) * (ci + snd[j]) * (rho[j] - rhoi) * (-f) * q.vol();
     }
     pair_n_[i] = cnt;

@@ -234,16 +234,17 @@ class SphSystem final : public Body<D> {
   std::vector<uint32_t> pair_j_, pair_n_;
   std::vector<double> pair_f_;
   bool pair_cache_ok_ = false;  // set by rates(), cleared by prepare() and finish_forces()
-  /// f(j, f_ij) for each cached partner j of real particle i of i's own material (ghosts by
-  /// their source's), in cache order: the sums over one material (density diffusion, the
-  /// averaged tension pressure).
+  /// The material of partner j (a ghost's is its source's).
+  int partner_material(uint32_t j) const { return p.material[j < p.n_real ? j : p.ghost_source[j]]; }
+  /// f(j, f_ij) for each cached partner j of real particle i of i's own material, in cache
+  /// order: the sums over one material (the averaged tension pressure).
   template <class F>
   void for_same_material_pairs(size_t i, F&& f) const {
     const size_t base = nlist_.offsets()[i];
     const int mat = p.material[i];
     for (uint32_t k = 0; k < pair_n_[i]; ++k) {
       const uint32_t j = pair_j_[base + k];
-      if (p.material[j < p.n_real ? j : p.ghost_source[j]] == mat) f(j, pair_f_[base + k]);
+      if (partner_material(j) == mat) f(j, pair_f_[base + k]);
     }
   }
   // What the pair loops read of a neighbour, packed (random access is the cost of these loops).

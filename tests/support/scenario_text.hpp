@@ -16,15 +16,17 @@ inline std::string mirror_box_2d(double x_max, double y_max) {
   return s;
 }
 
-/// A 2D run to 1 s with one material, "steel" (7850 kg/m3, linear EOS K = 160 GPa, von Mises
-/// G = 80 GPa with the given yield stress, Pa): the head of a test scenario, bodies to follow.
-inline std::string steel_2d(double yield_stress) {
+/// A run to 1 s in `dim` dimensions with one material, "steel" (7850 kg/m3, linear EOS K = 160
+/// GPa, von Mises G = 80 GPa with the given yield stress, Pa): the head of a test scenario,
+/// bodies to follow.
+inline std::string steel(int dim, double yield_stress) {
   return fmt::format(
-      "[run]\ndimension = 2\nend_time = 1.0\n[materials.steel]\ndensity = 7850.0\n"
+      "[run]\ndimension = {}\nend_time = 1.0\n[materials.steel]\ndensity = 7850.0\n"
       "eos = {{ type = \"linear\", bulk_modulus = 1.6e11 }}\n"
       "strength = {{ type = \"von_mises\", shear_modulus = 8.0e10, yield_stress = {:.17e} }}\n",
-      yield_stress);
+      dim, yield_stress);
 }
+inline std::string steel_2d(double yield_stress) { return steel(2, yield_stress); }
 
 /// Two 0.1 m squares of compressed ideal gas (10 kg/m3, 2e5 J/kg, 1 cm particles), bodies
 /// "left" at the origin and "right" 10 m away along x, expanding into vacuum to end_time (s);

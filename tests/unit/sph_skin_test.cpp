@@ -14,6 +14,7 @@
 #include "io/toml_params.hpp"
 #include "model/build.hpp"
 #include "sph/sph_system.hpp"
+#include "support/scenario_text.hpp"
 
 using namespace bastion;
 
@@ -23,17 +24,10 @@ template <int D>
 std::string block_text(double skin) {
   const char* lo = D == 2 ? "[0.0, 0.0]" : "[0.0, 0.0, 0.0]";
   const char* hi = D == 2 ? "[0.1, 0.1]" : "[0.05, 0.05, 0.05]";
-  return fmt::format(R"(
-[run]
-dimension = {}
-end_time = 1.0
+  return test::steel(D, 3.5e8) + fmt::format(R"(
 [sph]
 neighbor_skin = {}
 density_diffusion = 0.1
-[materials.steel]
-density = 7850.0
-eos = {{ type = "linear", bulk_modulus = 1.6e11 }}
-strength = {{ type = "von_mises", shear_modulus = 8.0e10, yield_stress = 3.5e8 }}
 [[bodies]]
 name = "block"
 material = "steel"
@@ -44,7 +38,7 @@ type = "symmetry"
 axis = "x"
 position = 0.0
 )",
-                     D, skin, lo, hi);
+                                            skin, lo, hi);
 }
 
 // A state after 6 steps from a perturbed lattice, as raw bits in particle order.
