@@ -1,5 +1,8 @@
 // FeBody::advance_points: the step's three element stages with each quad or hex taken through
 // all three at once (fem/fe_element_stages.hpp: the kernels, and why).
+#include <algorithm>
+
+#include "core/batch.hpp"
 #include "core/parallel.hpp"
 #include "fem/fe_body.hpp"
 #include "fem/fe_element_stages.hpp"
@@ -51,20 +54,29 @@ void FeBody<D>::element_pass(size_t bi, double dt, BadPoints& bad) {
     }
   } else if (b.type == ElementType::Hex8) {
     if constexpr (D == 3) {
+      // Four hexes at a time (fe::detail::hex_pass_batch), and one at a time where a batch
+      // holds an eroded or inverted hex and for the last n mod 4: the same bits either way.
+      const size_t batches = (hi - lo) / kBatch;
 #pragma omp parallel for schedule(static) if (hi - lo >= kParallelHeavy)
-      for (size_t e = lo; e < hi; ++e) {
-        Vec<D>* f = fs + 8 * e;
-        if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 8, hgp[e]); continue; }
-        fe::HexGeom g;
-        double hv[12];
-        if (!fe::detail::hex_rates(b, e, nodes, hourglass, g, hv, g0, bad)) continue;
-        const PointState st = fe::detail::update_point(b, part, mat, e, dt);
-        if (st.status & kEroded) {
-          eroded[e] = 1;
-          fe::detail::no_forces(f, 8, hgp[e]);
+      for (size_t k = 0; k <= batches; ++k) {
+        const size_t e0 = lo + k * kBatch, e1 = std::min(e0 + kBatch, hi);
+        if (e1 - e0 == kBatch &&
+            fe::detail::hex_pass_batch(b, part, mat, e0, dt, nodes, hourglass, fo, fs, hgp, eroded.data()))
           continue;
+        for (size_t e = e0; e < e1; ++e) {
+          Vec<D>* f = fs + 8 * e;
+          if (b.pt.status[e] & kEroded) { fe::detail::no_forces(f, 8, hgp[e]); continue; }
+          fe::HexGeom g;
+          double hv[12];
+          if (!fe::detail::hex_rates(b, e, nodes, hourglass, g, hv, g0, bad)) continue;
+          const PointState st = fe::detail::update_point(b, part, mat, e, dt);
+          if (st.status & kEroded) {
+            eroded[e] = 1;
+            fe::detail::no_forces(f, 8, hgp[e]);
+            continue;
+          }
+          fe::detail::hex_forces(b, e, fe::hex_force_geom(g, hv), fe::detail::force_state(st, b.q[e]), fo, f, hgp[e]);
         }
-        fe::detail::hex_forces(b, e, fe::hex_force_geom(g, hv), fe::detail::force_state(st, b.q[e]), fo, f, hgp[e]);
       }
     }
   }

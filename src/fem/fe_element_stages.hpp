@@ -15,6 +15,7 @@
 #include "fem/fe_body.hpp"
 #include "fem/fe_body_detail.hpp"
 #include "fem/fe_geometry_cache.hpp"
+#include "fem/fe_hex_kernels.hpp"
 #include "fem/fe_kernels.hpp"
 #include "solver/bad_points.hpp"
 
@@ -62,36 +63,31 @@ inline bool quad_rates(FeBlock& b, size_t e, const FeNodes<2>& nodes, bool axi, 
 }
 
 /// Hex rates: as quad_rates, the volume instead of the area; hv the hourglass base-vector
-/// rates sum_I v_iI Gamma_aI at hv[4 i + a].
+/// rates sum_I v_iI Gamma_aI at hv[4 i + a]. The arithmetic is fe_hex_kernels.hpp's, which
+/// hex_pass_batch runs on four hexes at once.
 inline bool hex_rates(FeBlock& b, size_t e, const FeNodes<3>& nodes, bool hourglass, HexGeom& g, double hv[12],
                       size_t g0, BadPoints& bad) {
   const int* conn = b.conn.data() + 8 * e;
   double x[8], y[8], z[8], v[3][8];
-  double* const vx = v[0];
-  double* const vy = v[1];
-  double* const vz = v[2];
   for (int c = 0; c < 8; ++c) {
     const int n = conn[c];
     x[c] = nodes.x[n][0]; y[c] = nodes.x[n][1]; z[c] = nodes.x[n][2];
-    vx[c] = nodes.v[n][0]; vy[c] = nodes.v[n][1]; vz[c] = nodes.v[n][2];
+    v[0][c] = nodes.v[n][0]; v[1][c] = nodes.v[n][1]; v[2][c] = nodes.v[n][2];
   }
-  hex_geometry_into(g, x, y, z, false);
+  hex_step_geometry<double>(g, x, y, z);
   if (!(g.vol > 0.0)) {
     b.vol[e] = g.vol;
     bad.offer(g0 + e, BadPoints::below_zero(g.vol), "negative or zero volume (inverted element)");
     return false;
   }
-  const double iv = 1.0 / g.vol;
-  Mat3 L;
-  for (int j = 0; j < 3; ++j) {  // column j: sum_c v_c B_jc in lanes (x, y, z), in c order
-    Lanes<3> l = {};
-    for (int c = 0; c < 8; ++c) l += Lanes<3>{vx[c], vy[c], vz[c], 0.0} * g.b[j][c];
-    L(0, j) = l[0] * iv; L(1, j) = l[1] * iv; L(2, j) = l[2] * iv;
-  }
-  if (hourglass) hex_hourglass_rates(v, hv);
-  b.L[e] = L;
+  double L[3][3];
+  hex_step_velocity_gradient<double>(g, v, L);
+  if (hourglass) hex_step_hourglass_rates<double>(v, hv);
+  Mat3& Le = b.L[e];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Le(i, j) = L[i][j];
   b.vol[e] = g.vol;
-  b.length[e] = hex_length(x, y, z, g.vol);
+  b.length[e] = hex_step_length<double>(x, y, z, g.vol);
   return true;
 }
 
@@ -215,66 +211,100 @@ inline void quad_forces(FeBlock& b, size_t e, const QuadForceGeom& gm, const For
   hg_power = P;
 }
 
-/// Hex corner forces f[0..7], as quad_forces; gm: hex_rates' geometry.
+/// Hex corner forces f[0..7], as quad_forces; gm: hex_rates' geometry (the arithmetic:
+/// fe_hex_kernels.hpp, hex_step_forces).
 inline void hex_forces(FeBlock& b, size_t e, const HexForceGeom& gm, const ForceState& ps, const ForceOptions& o,
                        Vec<3>* f, double& hg_power) {
-  const double vol = gm.vol;
-  const double* const gb = gm.b;      // B_jI at gb[8 j + I]
-  const double* const ahg = gm.ahg;   // a_(4+m), j at ahg[3 m + j]
-  const Sym3& sg = ps.sigma;
-  double s[3][3] = {{sg[0], sg[Sym3::XY], sg[Sym3::ZX]},
-                    {sg[Sym3::XY], sg[1], sg[Sym3::YZ]},
-                    {sg[Sym3::ZX], sg[Sym3::YZ], sg[2]}};
-  double F[3][4] = {};
-  if (o.Qh > 0.0) {
-    // Hourglass [FB81 Eq. 42-45] without forming gamma: with gamma_a = Gamma_a -
-    // (8/V) (a_a . B) and sum_I v_iI B_jI = V L_ij (L from the rates, same x and v),
-    //   qdot_ia = sum_I v_iI gamma_aI = sum_I v_iI Gamma_aI - 8 sum_j L_ij a_aj,
-    //   -sum_a F_ia gamma_aI = -sum_a F_ia Gamma_aI + (8/V) sum_j M_ij B_jI,
-    //   M_ij = sum_a F_ia a_aj,
-    // so the hourglass forces are a correction -(8/V) M to the stress plus +-F_ia terms.
-    // Viscous: F = Qh rho c V^(2/3) / 4 qdot (LS-DYNA IHQ=1 scaling); stiffness:
-    // F += k qdot dt, k = Qh (rho c^2) V^(1/3) / 8 (hourglass frequency^2 = 8 Qh c^2 / V^(2/3)).
-    const Mat3& L = b.L[e];
-    const double* const hv = gm.hv;  // sum_I v_iI Gamma_aI at hv[4 i + a]
-    double qd[3][4];
-    for (int m = 0; m < 4; ++m) {
-      const double* const am = ahg + 3 * m;
-      for (int i = 0; i < 3; ++i)
-        qd[i][m] = hv[4 * i + m] - 8.0 * (L(i, 0) * am[0] + L(i, 1) * am[1] + L(i, 2) * am[2]);
-    }
-    const double rho = ps.rho, cs = ps.c;
-    const double l = std::cbrt(vol);
-    double P = 0.0;
-    if (!o.stiffness) {
-      const double ah = 0.25 * o.Qh * rho * cs * l * l;
-      for (int i = 0; i < 3; ++i)
-        for (int m = 0; m < 4; ++m) { F[i][m] = ah * qd[i][m]; P += F[i][m] * qd[i][m]; }
-    } else {
-      const double k = 0.125 * o.Qh * rho * cs * cs * l;
-      double* h = b.hg.data() + 12 * e;
-      for (int i = 0; i < 3; ++i)
-        for (int m = 0; m < 4; ++m) {
-          const double h0 = h[4 * i + m];
-          h[4 * i + m] += k * qd[i][m] * o.dt;
-          F[i][m] = h[4 * i + m];
-          P += 0.5 * (h0 + h[4 * i + m]) * qd[i][m];
-        }
-    }
-    const double w = 8.0 / vol;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        s[i][j] -= w * (F[i][0] * ahg[j] + F[i][1] * ahg[3 + j] + F[i][2] * ahg[6 + j] + F[i][3] * ahg[9 + j]);
-    hg_power = P;
-  } else {
-    hg_power = 0.0;
-  }
-  // f_iI = -sigma_ij B_jI [FB81 Eq. 19] (sigma here with the hourglass correction), then the
-  // Gamma part of the hourglass forces.
+  const Mat3& Lm = b.L[e];
+  const double L[3][3] = {{Lm(0, 0), Lm(0, 1), Lm(0, 2)}, {Lm(1, 0), Lm(1, 1), Lm(1, 2)}, {Lm(2, 0), Lm(2, 1), Lm(2, 2)}};
+  const double sg[6] = {ps.sigma[0], ps.sigma[1], ps.sigma[2], ps.sigma[Sym3::XY], ps.sigma[Sym3::YZ], ps.sigma[Sym3::ZX]};
+  double* h = o.stiffness && o.Qh > 0.0 ? b.hg.data() + 12 * e : nullptr;
+  double fc[8][3];
+  hg_power = hex_step_forces<double>(gm.vol, gm.b, gm.ahg, gm.hv, L, sg, ps.rho, ps.c, HexHourglass{o.Qh, o.stiffness, o.dt}, h, fc);
   for (int c = 0; c < 8; ++c)
+    for (int i = 0; i < 3; ++i) f[c][i] = fc[c][i];
+}
+
+/// Four hexes e0 .. e0 + 3 through their rates, material update and corner forces together:
+/// the geometry and the forces in the lanes of core/batch.hpp (one hex a lane, the bits of
+/// hex_rates and hex_forces), the material update one hex at a time. False, with nothing
+/// changed, when one of them is eroded or has a non-positive volume: the caller then takes them
+/// one by one (and reports the inverted one). eroded[l]: set where hex e0 + l erodes in its update.
+inline bool hex_pass_batch(FeBlock& b, const FePart& part, const Material& mat, size_t e0, double dt,
+                           const FeNodes<3>& nodes, bool hourglass, const ForceOptions& o, Vec<3>* fs, double* hgp,
+                           uint8_t* eroded) {
+  for (int l = 0; l < kBatch; ++l)
+    if (b.pt.status[e0 + l] & kEroded) return false;
+  const int* conn = b.conn.data() + 8 * e0;
+  // Each Batch built from four scalars in registers: lanes written one by one in memory and
+  // read back as a vector would stall on store forwarding.
+  Batch x[8], y[8], z[8], v[3][8];
+  for (int c = 0; c < 8; ++c) {
+    const Vec<3>& x0 = nodes.x[conn[c]];
+    const Vec<3>& x1 = nodes.x[conn[8 + c]];
+    const Vec<3>& x2 = nodes.x[conn[16 + c]];
+    const Vec<3>& x3 = nodes.x[conn[24 + c]];
+    x[c] = Batch{x0[0], x1[0], x2[0], x3[0]};
+    y[c] = Batch{x0[1], x1[1], x2[1], x3[1]};
+    z[c] = Batch{x0[2], x1[2], x2[2], x3[2]};
+    const Vec<3>& v0 = nodes.v[conn[c]];
+    const Vec<3>& v1 = nodes.v[conn[8 + c]];
+    const Vec<3>& v2 = nodes.v[conn[16 + c]];
+    const Vec<3>& v3 = nodes.v[conn[24 + c]];
+    for (int i = 0; i < 3; ++i) v[i][c] = Batch{v0[i], v1[i], v2[i], v3[i]};
+  }
+  HexStepGeom<Batch> g;
+  hex_step_geometry<Batch>(g, x, y, z);
+  for (int l = 0; l < kBatch; ++l)
+    if (!(g.vol[l] > 0.0)) return false;
+  Batch L[3][3], hv[12] = {};
+  hex_step_velocity_gradient<Batch>(g, v, L);
+  if (hourglass) hex_step_hourglass_rates<Batch>(v, hv);
+  const Batch len = hex_step_length<Batch>(x, y, z, g.vol);
+  double sgl[6][kBatch], rhol[kBatch], csl[kBatch];
+  bool gone[kBatch];
+  for (int l = 0; l < kBatch; ++l) {
+    const size_t e = e0 + l;
+    Mat3& Le = b.L[e];
     for (int i = 0; i < 3; ++i)
-      f[c][i] = -(s[i][0] * gb[c] + s[i][1] * gb[8 + c] + s[i][2] * gb[16 + c]) -
-                (F[i][0] * kHexHg[0][c] + F[i][1] * kHexHg[1][c] + F[i][2] * kHexHg[2][c] + F[i][3] * kHexHg[3][c]);
+      for (int j = 0; j < 3; ++j) Le(i, j) = L[i][j][l];
+    b.vol[e] = g.vol[l];
+    b.length[e] = len[l];
+    const PointState st = update_point(b, part, mat, e, dt);
+    gone[l] = st.status & kEroded;
+    const ForceState ps = force_state(st, b.q[e]);
+    sgl[0][l] = ps.sigma[0]; sgl[1][l] = ps.sigma[1]; sgl[2][l] = ps.sigma[2];
+    sgl[3][l] = ps.sigma[Sym3::XY]; sgl[4][l] = ps.sigma[Sym3::YZ]; sgl[5][l] = ps.sigma[Sym3::ZX];
+    rhol[l] = ps.rho;
+    csl[l] = ps.c;
+  }
+  Batch sg[6];
+  for (int k = 0; k < 6; ++k) sg[k] = Batch{sgl[k][0], sgl[k][1], sgl[k][2], sgl[k][3]};
+  const Batch rho{rhol[0], rhol[1], rhol[2], rhol[3]}, cs{csl[0], csl[1], csl[2], csl[3]};
+  const bool stiff = o.stiffness && o.Qh > 0.0;
+  Batch h[12] = {};
+  if (stiff) {
+    const double* h0 = b.hg.data() + 12 * e0;
+    for (int k = 0; k < 12; ++k) h[k] = Batch{h0[k], h0[12 + k], h0[24 + k], h0[36 + k]};
+  }
+  Batch f[8][3];
+  const Batch P = hex_step_forces<Batch>(g.vol, &g.b[0][0], &g.ahg[0][0], hv, L, sg, rho, cs,
+                                         HexHourglass{o.Qh, o.stiffness, o.dt}, h, f);
+  for (int l = 0; l < kBatch; ++l) {
+    const size_t e = e0 + l;
+    if (gone[l]) {
+      eroded[e] = 1;
+      no_forces(fs + 8 * e, 8, hgp[e]);
+      continue;
+    }
+    Vec<3>* fe = fs + 8 * e;
+    for (int c = 0; c < 8; ++c)
+      for (int i = 0; i < 3; ++i) fe[c][i] = f[c][i][l];
+    hgp[e] = P[l];
+    if (stiff)
+      for (int k = 0; k < 12; ++k) b.hg[12 * e + k] = h[k][l];
+  }
+  return true;
 }
 
 }  // namespace bastion::fe::detail

@@ -38,8 +38,13 @@ axis = "y"
 )";
 }
 
-std::string block_3d() {
-  return R"(
+/// A steel block striking a symmetry plane. Default: 128 hexes, stiffness hourglass. Eroding:
+/// 63 hexes (batches of four and a tail of three), viscous hourglass, erosion at 2 % plastic strain.
+std::string block_3d(bool eroding = false) {
+  const char* mesh = eroding ? "max = [0.015, 0.015, 0.035], cells = [3, 3, 7]" : "max = [0.02, 0.02, 0.04], cells = [4, 4, 8]";
+  const char* hourglass = eroding ? "viscous" : "stiffness";
+  const char* erosion = eroding ? "erosion = { plastic_strain = 0.02 }\n" : "";
+  return std::string(R"(
 [run]
 dimension = 3
 end_time = 6.0e-5
@@ -50,10 +55,10 @@ strength = { type = "von_mises", shear_modulus = 8.0e10, yield_stress = 3.0e8 }
 [[parts]]
 name = "block"
 material = "steel"
-mesh = { type = "block", min = [0.0, 0.0, 0.0], max = [0.02, 0.02, 0.04], cells = [4, 4, 8] }
+mesh = { type = "block", min = [0.0, 0.0, 0.0], )") + mesh + R"( }
 velocity = [40.0, 0.0, -250.0]
-hourglass = { type = "stiffness", coefficient = 0.1 }
-[[boundaries]]
+hourglass = { type = ")" + hourglass + R"(", coefficient = 0.1 }
+)" + erosion + R"([[boundaries]]
 type = "symmetry"
 part = "block"
 nodes = "zmin"
@@ -66,8 +71,9 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
+/// Runs the scenario in one pass and in stages; returns the elements eroded.
 template <int D>
-void compare(const std::string& text, int threads) {
+size_t compare(const std::string& text, int threads) {
   omp_set_num_threads(threads);
   Model<D> pass = build_model<D>(parse_toml_params(text, "pass.toml"));
   Model<D> staged = build_model<D>(parse_toml_params(text, "staged.toml"));
@@ -76,7 +82,8 @@ void compare(const std::string& text, int threads) {
     m->sim->initialize();
     m->sim->advance_to();
   }
-  ASSERT_EQ(pass.sim->cycle, staged.sim->cycle);
+  EXPECT_EQ(pass.sim->cycle, staged.sim->cycle);
+  if (pass.sim->cycle != staged.sim->cycle) return 0;
   EXPECT_GT(pass.sim->cycle, 50);
   const auto& a = *pass.fe;
   const auto& b = *staged.fe;
@@ -101,6 +108,7 @@ void compare(const std::string& text, int threads) {
   EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0);
   std::printf("dimension %d, %d thread(s): %ld cycles, %zu elements eroded, hourglass energy %.6g J\n", D, threads,
               pass.sim->cycle, eroded, ea.hourglass);
+  return eroded;
 }
 }  // namespace
 
@@ -114,4 +122,11 @@ TEST(FemOnePass, AxisymmetricQuadsGiveTheStagesBits) { compare<2>(bar_2d(true), 
 TEST(FemOnePass, HexesWithStiffnessHourglassGiveTheStagesBits) {
   compare<3>(block_3d(), 1);
   compare<3>(block_3d(), 2);
+}
+
+// The pass takes hexes four at a time (fe::detail::hex_pass_batch) and falls back to one at a
+// time for a batch holding an eroded hex and for the tail: both against the stages' one-by-one.
+TEST(FemOnePass, ErodingHexesInBatchesAndTailGiveTheStagesBits) {
+  EXPECT_GT(compare<3>(block_3d(true), 1), 0u);
+  EXPECT_GT(compare<3>(block_3d(true), 2), 0u);
 }
