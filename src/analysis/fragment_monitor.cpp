@@ -50,6 +50,8 @@ FragmentsReport FragmentMonitor<D>::report(const Particles<D>& p, const std::vec
   r.fragments = find_fragments<D>(pts, s_.find);
   // Two layers: the outermost particles and the ones behind them (centres 0.5 and 1.5 spacings in).
   r.faces = face_damage<D>(face_pts, 1.01 * s_.spacing, s_.find.planes, s_.find.plane_band);
+  r.sections = weakest_sections<D>(face_pts, s_.spacing);
+  for (const SectionDamage& sd : r.sections) r.broken_through |= sd.broken_fraction >= 1.0;
   fractions(p, r.broken_fraction, r.mean_damage);
   r.settled_time = history_.settled_time();
   r.still_growing = history_.still_growing();

@@ -2,8 +2,10 @@
 // [fragments]: how a body breaks (analysis/fragments.hpp). Sampled at every history row: the
 // broken mass fraction and the mean damage, so the summary says when the damage stopped
 // growing; at the end: the fragments (connected intact particles), counted for the whole body
-// across the model's symmetry planes, and the damage on each outer face of the body (the
-// particles within two initial spacings of it, by initial position).
+// across the model's symmetry planes, the damage on each outer face of the body (the
+// particles within two initial spacings of it, by initial position), and the most broken
+// section normal to each axis (one lattice layer, by initial position: broken through when
+// every particle of one is broken).
 //
 //   [fragments]
 //   body = "cube"          the SPH body (required)
@@ -42,6 +44,8 @@ struct FragmentsReport {
   double settled_time = 0.0;     // s: the broken fraction within 1 % of its last value from here on
   bool still_growing = false;    // settled only in the last tenth of the run (or not at all)
   std::vector<FaceDamage> faces; // the body's outer faces: particles within two initial spacings
+  std::vector<SectionDamage> sections;  // the most broken layer normal to each axis
+  bool broken_through = false;   // a layer every particle of which is broken
 };
 
 template <int D>

@@ -175,6 +175,43 @@ template std::vector<FaceDamage> face_damage<2>(const std::vector<FacePoint<2>>&
 template std::vector<FaceDamage> face_damage<3>(const std::vector<FacePoint<3>>&, double,
                                                 const std::vector<FragmentPlane>&, double);
 
+template <int D>
+std::vector<SectionDamage> weakest_sections(const std::vector<FacePoint<D>>& points, double thickness) {
+  std::vector<SectionDamage> out;
+  if (points.empty() || !(thickness > 0.0)) return out;
+  for (int a = 0; a < D; ++a) {
+    double lo = points[0].x0[a], hi = lo;
+    for (const auto& q : points) {
+      lo = std::min(lo, q.x0[a]);
+      hi = std::max(hi, q.x0[a]);
+    }
+    // Layer k holds the centres within half a thickness of lo + k thickness.
+    const size_t layers = static_cast<size_t>(std::floor((hi - lo) / thickness + 0.5)) + 1;
+    std::vector<double> mass(layers, 0.0), broken(layers, 0.0);
+    std::vector<size_t> count(layers, 0);
+    for (const auto& q : points) {
+      const size_t k = std::min(layers - 1, static_cast<size_t>(std::floor((q.x0[a] - lo) / thickness + 0.5)));
+      mass[k] += q.mass;
+      ++count[k];
+      if (q.broken) broken[k] += q.mass;
+    }
+    SectionDamage best;
+    best.axis = a;
+    best.broken_fraction = -1.0;
+    for (size_t k = 0; k < layers; ++k) {
+      if (!(mass[k] > 0.0)) continue;
+      const double f = broken[k] / mass[k];
+      if (f > best.broken_fraction)
+        best = SectionDamage{a, lo + static_cast<double>(k) * thickness, count[k], mass[k], f};
+    }
+    out.push_back(best);
+  }
+  return out;
+}
+
+template std::vector<SectionDamage> weakest_sections<2>(const std::vector<FacePoint<2>>&, double);
+template std::vector<SectionDamage> weakest_sections<3>(const std::vector<FacePoint<3>>&, double);
+
 void DamageHistory::add(double time, double broken_fraction, double mean_damage) {
   time_.push_back(time);
   broken_.push_back(broken_fraction);

@@ -84,6 +84,24 @@ template <int D>
 std::vector<FaceDamage> face_damage(const std::vector<FacePoint<D>>& points, double band,
                                     const std::vector<FragmentPlane>& planes, double plane_band);
 
+/// The most broken section of a body normal to one axis: the body cut, by initial position,
+/// into layers one initial spacing thick (a lattice layer each), and the layer whose broken
+/// mass fraction is the largest. The and the seed's "broken through": some section
+/// broken across its whole area, i.e. a layer every particle of which is broken (fraction 1).
+/// A crack that wanders across layers leaves each below 1; the fragments then tell the rest.
+struct SectionDamage {
+  int axis = 0;
+  double position = 0.0;         // m, the layer's centre (initial)
+  size_t particles = 0;
+  double mass = 0.0;             // kg, model
+  double broken_fraction = 0.0;  // of the layer's mass
+};
+
+/// The most broken layer normal to each axis (the first of equals, from the smallest
+/// coordinate), layers `thickness` (m) thick counted from the smallest initial centre.
+template <int D>
+std::vector<SectionDamage> weakest_sections(const std::vector<FacePoint<D>>& points, double thickness);
+
 /// Connected intact sets of points (a cell grid of the link size and union-find: O(N)).
 template <int D>
 FragmentResult find_fragments(const std::vector<FragmentPoint<D>>& points, const FragmentOptions& opt);

@@ -194,6 +194,18 @@ nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsRepor
                              fd.mean_damage);
   }
   j["faces"] = faces;
+  // The most broken section normal to each axis (one layer of particles, by initial position).
+  nlohmann::json sections = nlohmann::json::array();
+  std::string section_text;
+  for (const SectionDamage& sd : r.sections) {
+    const char axis = "xyz"[sd.axis];
+    sections.push_back({{"normal", std::string(1, axis)}, {"position_m", sd.position}, {"particles", sd.particles},
+                        {"mass_kg", sd.mass}, {"broken_mass_fraction", sd.broken_fraction}});
+    section_text += fmt::format("{}{} = {:.4g} m {:.1f} %", section_text.empty() ? "" : ", ", axis, sd.position,
+                                100.0 * sd.broken_fraction);
+  }
+  j["sections"] = sections;
+  j["broken_through"] = r.broken_through;
   listing.line(fmt::format("fragments of body \"{}\" (damage >= {:g} is broken; {} symmetry plane(s): whole-body counts "
                            "and masses are the model's mirrored):",
                            s.body, s.damage, s.find.planes.size()));
@@ -211,6 +223,10 @@ nlohmann::json fragments_report(const FragmentsSettings& s, const FragmentsRepor
   if (!face_text.empty())
     listing.line("  outer faces (their two outer layers of particles, by initial position), broken mass / mean damage: " +
                  face_text);
+  if (!section_text.empty())
+    listing.line(fmt::format("  most broken section normal to each axis (one layer of particles, by initial position), "
+                             "broken mass: {}; broken through (a layer all broken): {}",
+                             section_text, r.broken_through ? "yes" : "no"));
   return j;
 }
 

@@ -25,7 +25,7 @@ void add_run_keys(std::vector<KeyDecl>& d) {
       {"scenario", "deposits", "tables:deposits", "", "(none)", "",
        "energy deposits (point-blast sources) spread over the particles within a radius"},
       {"scenario", "fragments", "table:fragments", "", "(none)", "",
-       "a body's damage growth (every history row), its fragments and the damage on its outer faces at the end (2D, 3D)"},
+       "a body's damage growth (every history row), its fragments, the damage on its outer faces and its most broken section normal to each axis at the end (2D, 3D)"},
       {"scenario", "gauges", "tables:gauges", "", "(none)", "",
        "gauges: SPH points, or FE nodes and elements (with part)"},
       {"scenario", "ground_shock", "table:ground_shock", "", "(none)", "",

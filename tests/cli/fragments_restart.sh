@@ -27,6 +27,9 @@ assert a == b, (a, b)
 rows = [l for l in open(sys.argv[3]) if l[0].isdigit() or l[0] == '-']
 assert len(rows) > 25 and float(rows[0].split(',')[0]) == 0.0, len(rows)  # rows from t = 0 on, before the checkpoint
 assert 0.0 < a["broken_mass_fraction"] < 1.0 and a["fragments_whole_body"] >= 1, a
+# The most broken section normal to x, y and z: partly broken at 0.15 ms, none broken through.
+assert [s["normal"] for s in a["sections"]] == ["x", "y", "z"], a["sections"]
+assert all(0.0 < s["broken_mass_fraction"] < 1.0 for s in a["sections"]) and a["broken_through"] is False, a["sections"]
 print("ok: restarted damage history and fragments equal the straight run's:", len(rows), "rows, broken",
       a["broken_mass_fraction"])
 PY

@@ -27,6 +27,7 @@ FragmentOptions options(double dp) {
   o.plane_band = 0.75 * dp;
   return o;
 }
+
 }  // namespace
 
 TEST(Fragments, AnIntactBlockIsOnePiece) {
@@ -163,4 +164,33 @@ TEST(FaceDamage, EachOuterFaceGetsItsTwoOuterLayersAndSymmetryPlanesAreLeftOut) 
   // A side face (x = 1 m): its two layers hold every j, so the mean over j of the profile.
   EXPECT_NEAR(faces[0].mean_damage, (1.0 + 0.5 + 0.4) / 10.0, 1e-12);
   EXPECT_DOUBLE_EQ(faces[0].broken_fraction, 0.1);
+}
+
+// A 10 x 10 x 10 lattice (dp 0.1 m) with layer j = 6 broken whole and, normal to x, layer
+// i = 2 broken in 70 of its 100 particles: the sections find both, and the body is broken through.
+TEST(SectionDamage, TheMostBrokenLayerNormalToEachAxisAndBrokenThrough) {
+  const double dp = 0.1;
+  std::vector<FacePoint<3>> p;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) {
+        const bool broken = j == 6 || (i == 2 && j < 7) || (i == 2 && j > 6 && k < 1);
+        p.push_back({Vec<3>{{(i + 0.5) * dp, -1.0 + (j + 0.5) * dp, (k + 0.5) * dp}}, 2.0, broken ? 1.0 : 0.0, broken});
+      }
+  const auto s = weakest_sections<3>(p, dp);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].axis, 0);
+  EXPECT_NEAR(s[0].position, 0.25, 1e-12);
+  EXPECT_EQ(s[0].particles, 100u);
+  EXPECT_DOUBLE_EQ(s[0].mass, 200.0);
+  EXPECT_DOUBLE_EQ(s[0].broken_fraction, 0.73);  // 70 below and at j = 6, 3 more at k = 0
+  EXPECT_NEAR(s[1].position, -1.0 + 0.65, 1e-12);
+  EXPECT_EQ(s[1].broken_fraction, 1.0);           // every particle: broken through
+  EXPECT_NEAR(s[2].position, 0.05, 1e-12);        // normal to z: k = 0 holds the extra three
+  EXPECT_NEAR(s[2].broken_fraction, 0.19, 1e-12);  // 10 (j = 6) + 6 (i = 2, j < 6) + 3 (k = 0)
+  // One particle of the layer intact: no longer broken through.
+  for (auto& q : p)
+    if (std::abs(q.x0[1] - (-1.0 + 0.65)) < 1e-9 && q.x0[0] > 0.9 && q.x0[2] > 0.9) q.broken = false;
+  EXPECT_LT(weakest_sections<3>(p, dp)[1].broken_fraction, 1.0);
+  EXPECT_TRUE(weakest_sections<3>({}, dp).empty());
 }
