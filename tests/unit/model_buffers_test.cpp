@@ -127,7 +127,9 @@ TEST(Buffers, ExpandIntoAPartATieTransmittingFacesAndTheMirroredPlane) {
   EXPECT_LE(hmax, 0.2 * 1.35);
   model.sim->initialize();
   for (const auto& i : model.sim->interactions)
-    if (auto* t = dynamic_cast<const TiedInterface<2>*>(i.get())) EXPECT_EQ(t->bindings().size(), 39u);  // 20 + 20 rows, one corner particle
+    if (auto* t = dynamic_cast<const TiedInterface<2>*>(i.get())) {
+      EXPECT_EQ(t->bindings().size(), 39u);  // 20 + 20 rows, one corner particle
+    }
 }
 
 TEST(Buffers, BadInputNamesTheBufferAndKey) {
