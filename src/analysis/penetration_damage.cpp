@@ -91,7 +91,6 @@ template <int D>
 PenetrationDamage measure_target(const Particles<D>& p, const std::vector<std::shared_ptr<const Material>>& materials,
                                  double h_factor, const std::vector<Vec<D>>& x0_by_id, const Vec<D>& point,
                                  const Vec<D>& e, double face, bool& found) {
-
   auto in_target = [&](size_t i) { return materials[p.material[i]]->has_strength() && p.id[i] < x0_by_id.size(); };
   // The target's own motion (its mass-weighted mean displacement): a free target takes the
   // round's momentum and moves as a whole, which takes nothing off its face.

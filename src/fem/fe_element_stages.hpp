@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstddef>
 
-#include "core/lanes.hpp"
 #include "fem/fe_body.hpp"
 #include "fem/fe_body_detail.hpp"
 #include "fem/fe_geometry_cache.hpp"

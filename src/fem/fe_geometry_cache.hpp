@@ -38,7 +38,8 @@ inline void quad_hourglass_rates(const QuadGeom& g, const double vx[4], const do
   q[1] = qy;
 }
 
-/// hv: the hourglass base-vector rates (hex_hourglass_rates), or null without hourglass control.
+/// hv: the hourglass base-vector rates (fe_hex_kernels.hpp, hex_step_hourglass_rates), or null
+/// without hourglass control.
 inline void store_hex_geometry(double* gc, const HexGeom& g, const double* hv) {
   gc[0] = g.vol;
   for (int j = 0; j < 3; ++j)
@@ -47,18 +48,6 @@ inline void store_hex_geometry(double* gc, const HexGeom& g, const double* hv) {
     for (int j = 0; j < 3; ++j) gc[25 + 3 * m + j] = g.ahg[m][j];
   if (hv)
     for (int k = 0; k < 12; ++k) gc[37 + k] = hv[k];
-}
-
-/// hv[4 i + a] = sum_I v_iI Gamma_aI per direction i and mode a (v: [3][8] node velocities).
-inline void hex_hourglass_rates(const double v[3][8], double hv[12]) {
-  for (int m = 0; m < 4; ++m) {
-    const auto& G = kHexHg[m];
-    for (int i = 0; i < 3; ++i) {
-      double h = 0.0;
-      for (int c = 0; c < 8; ++c) h += G[c] * v[i][c];
-      hv[4 * i + m] = h;
-    }
-  }
 }
 
 /// What the corner forces read of the rates' geometry, as pointers into either the staged layout

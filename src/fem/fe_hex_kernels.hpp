@@ -3,9 +3,9 @@
 // T = Batch (core/batch.hpp) for four elements at once, one per lane. The element pass
 // (fe_element_pass.cpp) runs its hexes four at a time and the rest one at a time through these
 // same functions, so there is one source of the arithmetic and the four lanes give the bits of
-// four scalar calls. The formulas and references are fe_kernels.hpp's and
-// fe_element_stages.hpp's; each function does its sums in the order of the component-wise
-// form of those (fe_kernels.hpp: hex_geometry_into's lanes give the same bits as that form).
+// four scalar calls. The geometry's formulas and references are fe_kernels.hpp's, the forces'
+// are below; each function does its sums in the order of the component-wise form
+// (fe_kernels.hpp: hex_geometry_into's lanes give the same bits as that form).
 #include <cmath>
 
 #include "core/batch.hpp"
@@ -107,7 +107,7 @@ inline void hex_step_velocity_gradient(const G& g, const T v[3][8], T L[3][3]) {
   }
 }
 
-/// hv[4 i + a] = sum_I v_iI Gamma_aI (fe_geometry_cache.hpp, hex_hourglass_rates).
+/// hv[4 i + a] = sum_I v_iI Gamma_aI per direction i and mode a (v: [3][8] node velocities).
 template <class T>
 inline void hex_step_hourglass_rates(const T v[3][8], T hv[12]) {
   for (int m = 0; m < 4; ++m) {
@@ -144,9 +144,17 @@ struct HexHourglass {
 
 /// Corner forces f[c][i] (N) of a hex from its Cauchy stress with the bulk viscosity
 /// sg = (xx, yy, zz, xy, yz, zx) (Pa), its density rho and sound speed cs, and the hourglass
-/// control (fe_element_stages.hpp, hex_forces: the formulas). gb: B_jI at gb[8 j + I]; ahg:
-/// a_(4+m), j at ahg[3 m + j]; hv: the hourglass base-vector rates; L: the velocity gradient;
-/// h: the stiffness hourglass's stored forces (12, updated). Returns the hourglass power, W.
+/// control. gb: B_jI at gb[8 j + I]; ahg: a_(4+m), j at ahg[3 m + j]; hv: the hourglass
+/// base-vector rates; L: the velocity gradient; h: the stiffness hourglass's stored forces (12,
+/// updated). Returns the hourglass power, W.
+///   f_iI = -sigma_ij B_jI [FB81 Eq. 19], sigma with the hourglass correction below.
+///   Hourglass [FB81 Eq. 42-45] without forming gamma: with gamma_a = Gamma_a - (8/V) (a_a . B)
+///   and sum_I v_iI B_jI = V L_ij (L from the rates, same x and v),
+///     qdot_ia = sum_I v_iI gamma_aI = sum_I v_iI Gamma_aI - 8 sum_j L_ij a_aj,
+///     -sum_a F_ia gamma_aI = -sum_a F_ia Gamma_aI + (8/V) sum_j M_ij B_jI,   M_ij = sum_a F_ia a_aj,
+///   so the hourglass forces are a correction -(8/V) M to the stress plus the +-F_ia terms.
+///   Viscous: F = Qh rho c V^(2/3) / 4 qdot (LS-DYNA IHQ=1 scaling); stiffness: F += k qdot dt,
+///   k = Qh (rho c^2) V^(1/3) / 8 (hourglass frequency^2 = 8 Qh c^2 / V^(2/3)).
 template <class T>
 inline T hex_step_forces(T vol, const T* gb, const T* ahg, const T* hv, const T L[3][3], const T sg[6], T rho, T cs,
                          const HexHourglass& o, T* h, T f[8][3]) {

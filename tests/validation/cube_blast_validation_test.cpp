@@ -11,6 +11,7 @@
 // quarter of the cost. make validate; about 10 minutes on 2 cores.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "solver/gauges.hpp"
@@ -26,12 +27,12 @@ TEST(CubeBlastValidation, BrokenThroughAndTheNearFaceMoreDamaged) {
   auto& sim = *model.sim;
   sim.initialize();
   const std::vector<Vec<3>> x0 = initial_positions(sim.sph->p);
-  while (sim.time < sim.run.end_time * (1.0 - 1e-12)) sim.step();
+  sim.advance_to();
   ASSERT_TRUE(model.fragments);
   model.fragments->sample(sim.sph->p, sim.time);
   const FragmentsReport r = model.fragments->report(sim.sph->p, x0);
   const FragmentResult& f = r.fragments;
-  const double whole = f.body_mass * 4.0;  // the quarter model's two mirror planes
+  const double whole = std::ldexp(f.body_mass, static_cast<int>(model.fragments->settings().find.planes.size()));
   int large = 0;
   for (const Fragment& g : f.fragments) large += g.whole_mass >= 0.05 * whole ? static_cast<int>(g.copies) : 0;
   const FaceDamage *bottom = nullptr, *top = nullptr;
